@@ -1,4 +1,4 @@
-// Bindings of cpp/elastoslide/contact, loads/time_program, time and model/simulation.
+// Bindings of cpp/elastoslide/contact, time and model/simulation.
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -25,6 +25,7 @@ py::dict snapshot_dict(const Snapshot& s) {
   d["external_work"] = s.energy.external_work;
   d["friction_dissipation"] = s.energy.friction_dissipation;
   d["numerical"] = s.energy.numerical;
+  d["active_work"] = s.energy.active_work;
   return d;
 }
 
@@ -42,48 +43,14 @@ void define_simulation(py::module_& m) {
         return p.normal_pressure == NormalPressure::weight ? "weight" : "reaction";
       });
 
-  using Shared = std::shared_ptr<TimeProgram>;
-  auto constant = [](Scalar c) { return std::make_shared<ConstantProgram>(c); };
-  py::class_<TimeProgram, Shared>(m, "TimeProgram", "A load's time history f(t); composes with + and *.")
-      .def("__call__", &TimeProgram::value, py::arg("t"))
-      .def("__add__", [](Shared a, Shared b) { return std::make_shared<SumProgram>(std::vector<Program>{a, b}); })
-      .def("__add__", [constant](Shared a, Scalar c) {
-        return std::make_shared<SumProgram>(std::vector<Program>{a, constant(c)});
-      })
-      .def("__radd__", [constant](Shared a, Scalar c) {
-        return std::make_shared<SumProgram>(std::vector<Program>{constant(c), a});
-      })
-      .def("__mul__", [](Shared a, Scalar c) { return std::make_shared<ScaledShifted>(a, c, 0.0); })
-      .def("__rmul__", [](Shared a, Scalar c) { return std::make_shared<ScaledShifted>(a, c, 0.0); })
-      .def("__neg__", [](Shared a) { return std::make_shared<ScaledShifted>(a, -1.0, 0.0); })
-      .def(
-          "shift", [](Shared a, Scalar s) { return std::make_shared<ScaledShifted>(a, 1.0, s); }, py::arg("delay"),
-          "f(t − delay)");
-  py::class_<ConstantProgram, TimeProgram, std::shared_ptr<ConstantProgram>>(m, "ConstantProgram")
-      .def(py::init<Scalar>(), py::arg("value"));
-  py::class_<PiecewiseLinear, TimeProgram, std::shared_ptr<PiecewiseLinear>>(m, "PiecewiseLinear")
-      .def(py::init<std::vector<Scalar>, std::vector<Scalar>>(), py::arg("times"), py::arg("values"))
-      .def_property_readonly("times", &PiecewiseLinear::times)
-      .def_property_readonly("values", &PiecewiseLinear::values);
-
-  py::class_<Trapezoid, TimeProgram, std::shared_ptr<Trapezoid>>(m, "Trapezoid")
-      .def(py::init<Scalar, Scalar, Scalar, Scalar, Scalar>(), py::arg("rise"), py::arg("hold"), py::arg("fall"),
-           py::arg("start"), py::arg("amplitude"));
-  py::class_<PulseTrain, TimeProgram, std::shared_ptr<PulseTrain>>(m, "PulseTrain")
-      .def(py::init<Program, Scalar, int>(), py::arg("pulse"), py::arg("period"), py::arg("count"));
-  py::class_<Sine, TimeProgram, std::shared_ptr<Sine>>(m, "Sine")
-      .def(py::init<Scalar, Scalar, Scalar>(), py::arg("amplitude"), py::arg("period"), py::arg("phase"));
-  py::class_<SumProgram, TimeProgram, std::shared_ptr<SumProgram>>(m, "SumProgram")
-      .def(py::init<std::vector<Program>>(), py::arg("terms"));
-  py::class_<ScaledShifted, TimeProgram, std::shared_ptr<ScaledShifted>>(m, "ScaledShifted")
-      .def(py::init<Program, Scalar, Scalar>(), py::arg("program"), py::arg("factor"), py::arg("shift"));
-
   py::class_<Simulation>(m, "Simulation", "Implicit dynamics on the rough plane (the core's run loop).")
       .def(py::init([](const HexMesh& mesh, const py::handle& material, const std::string& element,
                        std::optional<RoughPlane> plane, const std::string& contact_set,
                        std::vector<SectionCouple> couples, std::vector<std::shared_ptr<TimeProgram>> couple_programs,
                        const std::vector<std::pair<std::vector<Index>, Vec3>>& nodal_loads,
-                       std::vector<std::shared_ptr<TimeProgram>> nodal_programs, Scalar gravity, const std::vector<std::pair<Index, int>>& clamped, const std::string& integrator,
+                       std::vector<std::shared_ptr<TimeProgram>> nodal_programs,
+                       std::vector<ActiveMoment> active_moments, Scalar gravity,
+                       const std::vector<std::pair<Index, int>>& clamped, const std::string& integrator,
                        Scalar alpha, Scalar dt, Scalar dt_min, Scalar first_step, Scalar growth, Scalar tolerance,
                        int max_iterations, const std::string& linear_solver) {
              DynamicLoads loads;
@@ -94,6 +61,7 @@ void define_simulation(py::module_& m) {
                loads.nodal_loads.push_back(NodalLoad{nodes, force});
              }
              for (auto& p : nodal_programs) loads.nodal_programs.push_back(p);
+             loads.active_moments = std::move(active_moments);
              loads.gravity = to_finite(gravity, "gravity");
              loads.clamped = clamped;
              SimulationOptions options;
@@ -112,7 +80,7 @@ void define_simulation(py::module_& m) {
            }),
            py::arg("mesh"), py::arg("material"), py::arg("element"), py::arg("floor"), py::arg("contact_set"),
            py::arg("couples"), py::arg("couple_programs"), py::arg("nodal_loads"), py::arg("nodal_programs"),
-           py::arg("gravity"), py::arg("clamped"),
+           py::arg("active_moments"), py::arg("gravity"), py::arg("clamped"),
            py::arg("integrator"), py::arg("alpha"), py::arg("dt"), py::arg("dt_min"), py::arg("first_step"),
            py::arg("growth"), py::arg("tolerance"), py::arg("max_iterations"), py::arg("linear_solver"))
       .def(
@@ -138,8 +106,9 @@ void define_simulation(py::module_& m) {
              d["v"] = st.v;
              d["a"] = st.a;
              d["drift"] = st.drift;
-             d["energy"] = std::vector<Scalar>{st.energy.kinetic, st.energy.strain, st.energy.external_work,
-                                               st.energy.friction_dissipation, st.energy.numerical};
+             d["energy"] = std::vector<Scalar>{st.energy.kinetic,     st.energy.strain,
+                                               st.energy.external_work, st.energy.friction_dissipation,
+                                               st.energy.numerical,     st.energy.active_work};
              d["initial"] = std::vector<Scalar>{st.initial.kinetic, st.initial.strain};
              return d;
            },
@@ -156,8 +125,8 @@ void define_simulation(py::module_& m) {
             st.drift = d["drift"].cast<VecX>();
             const auto e = d["energy"].cast<std::vector<Scalar>>();
             const auto i = d["initial"].cast<std::vector<Scalar>>();
-            if (e.size() != 5 || i.size() != 2) throw InputError("the checkpoint's energy account is malformed");
-            st.energy = {e[0], e[1], e[2], e[3], e[4]};
+            if (e.size() != 6 || i.size() != 2) throw InputError("the checkpoint's energy account is malformed");
+            st.energy = {e[0], e[1], e[2], e[3], e[4], e[5]};
             st.initial.kinetic = i[0];
             st.initial.strain = i[1];
             sim.restore(st);

@@ -9,6 +9,7 @@ namespace py = pybind11;
 namespace elastoslide::bindings {
 void define_mesh(py::module_& m);
 void define_material(py::module_& m);
+void define_loads(py::module_& m);
 void define_model(py::module_& m);
 void define_solver(py::module_& m);
 void define_simulation(py::module_& m);
@@ -34,6 +35,7 @@ PYBIND11_MODULE(_core, m) {
   });
   elastoslide::bindings::define_mesh(m);
   elastoslide::bindings::define_material(m);
+  elastoslide::bindings::define_loads(m);
   elastoslide::bindings::define_model(m);
   elastoslide::bindings::define_solver(m);
   elastoslide::bindings::define_simulation(m);

@@ -8,7 +8,7 @@ X lateral (width), Y vertical (height, the plane is Y = 0), Z longitudinal
 from . import programs
 from ._core import NeoHookean, SolverError, StVenantKirchhoff
 from .floor import RoughPlane
-from .loads import EndTorque, NodalForce, SectionTorque
+from .loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
 from .mesh import Beam, HexMesh
 from .results import Results
 from .simulation import Simulation
@@ -17,6 +17,7 @@ from .statics import StaticResult, solve_static
 __version__ = "0.1.0"
 
 __all__ = [
+    "ActiveMoment",
     "Beam",
     "EndTorque",
     "HexMesh",

@@ -108,4 +108,41 @@ class NodalForce:
         return f"NodalForce({self.nodes!r}, {self.force.tolist()!r})"
 
 
+class ActiveMoment:
+    """An internal active (muscle) bending moment M_a(Z, t) about +Y [N·m].
+
+    Applied as an active fibre stress along the body's axis, linear across the width,
+    whose resultant on each cross-section is M_a: no net external force or torque, so
+    the muscles move the body only through friction. M_a > 0 tensions the +X side and
+    curves the body toward +X (a uniform M_a bends it as a tail couple −M_a with a head
+    couple +M_a would).
+
+    Parameters
+    ----------
+    moment : float, program, TravellingWave or callable
+        A number or a time program: the same moment all along the body.
+        ``programs.TravellingWave(...)``: a serpenoid wave. A callable ``m(z, t)``
+        taking the array of sampling stations Z [m] and the time [s] and returning one
+        moment per station (called once per step).
+    """
+
+    def __init__(self, moment):
+        if isinstance(moment, _core.MomentField):
+            self.field = moment
+        elif isinstance(moment, (_core.TimeProgram, Real)) and not isinstance(moment, bool):
+            self.field = _core.UniformField(as_program(moment, "moment"))
+        elif callable(moment):
+            self.field = _core.CallableField(moment)
+        else:
+            raise ValueError(f"moment must be a number, a program, a TravellingWave or a callable m(z, t), "
+                             f"got {moment!r}")
+        self.moment = moment
+
+    def _active(self, mesh) -> _core.ActiveMoment:
+        return _core.ActiveMoment(mesh._mesh, self.field)
+
+    def __repr__(self) -> str:
+        return f"ActiveMoment({self.moment!r})"
+
+
 Torque = (EndTorque, SectionTorque)

@@ -1,6 +1,9 @@
-"""Time programs f(t) of loads, evaluated by the core once per step.
+"""Time programs f(t) of loads, evaluated by the core once per step, and the
+travelling-wave field M(Z, t) of an active moment.
 
 Every program is callable (``p(t)``) and composes: ``p + q``, ``2.0 * p``, ``p.shift(0.1)``.
+A plain Python callable ``f(t) -> float`` is accepted wherever a program is: the core
+calls it once per step (with the GIL), never per element.
 """
 
 from __future__ import annotations
@@ -54,15 +57,38 @@ def Scaled(program, factor: float = 1.0, shift: float = 0.0):
     return _core.ScaledShifted(as_program(program, "program"), float(factor), float(shift))
 
 
+def TravellingWave(amplitude: float, period: float, wavelength: float, phase: float = 0.0, envelope=1.0):
+    """The serpenoid field M(Z, t) = e(t) A sin(2π (t/T − Z/λ) + φ) of an active moment.
+
+    Parameters
+    ----------
+    amplitude : float
+        A [N·m].
+    period : float
+        T [s], > 0.
+    wavelength : float
+        λ [m], non-zero; λ > 0 runs the wave from tail (Z = 0) to head at speed λ/T.
+    phase : float
+        φ [rad].
+    envelope : float or program
+        e(t), e.g. ``PiecewiseLinear([0, 0.1], [0, 1])`` to ramp the gait in from rest.
+    """
+    return _core.TravellingWave(float(amplitude), float(period), float(wavelength), float(phase),
+                                as_program(envelope, "envelope"))
+
+
 def as_program(value, name: str = "value") -> _core.TimeProgram:
-    """A program from a number (constant in time) or a program; ValueError otherwise."""
+    """A program from a number (constant in time), a program or a callable f(t);
+    ValueError otherwise."""
     if isinstance(value, _core.TimeProgram):
         return value
     if isinstance(value, Real) and not isinstance(value, bool):
         if not math.isfinite(value):
             raise ValueError(f"{name} must be finite, got {value!r}")
         return _core.ConstantProgram(float(value))
-    raise ValueError(f"{name} must be a number or an elastoslide.programs program, got {value!r}")
+    if callable(value) and not isinstance(value, _core.MomentField):
+        return _core.CallableProgram(value)
+    raise ValueError(f"{name} must be a number, an elastoslide.programs program or a callable f(t), got {value!r}")
 
 
-__all__ = ["PiecewiseLinear", "PulseTrain", "Scaled", "Sine", "Sum", "Trapezoid", "as_program"]
+__all__ = ["PiecewiseLinear", "PulseTrain", "Scaled", "Sine", "Sum", "Trapezoid", "TravellingWave", "as_program"]

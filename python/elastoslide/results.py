@@ -6,8 +6,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-ENERGY_KEYS = ("kinetic", "strain", "external_work", "friction_dissipation", "numerical")
-LAYOUT_VERSION = 1
+ENERGY_KEYS = ("kinetic", "strain", "external_work", "active_work", "friction_dissipation", "numerical")
+LAYOUT_VERSION = 2
 
 # Per-output arrays: HDF5 dataset name -> (snapshot key, trailing shape given N nodes, C contacts).
 _SERIES = {
@@ -100,8 +100,9 @@ class Results:
     normal_force : (T, C) ndarray
         Normal force N_a at each contact point [N].
     energy : dict of (T,) ndarray
-        ``kinetic``, ``strain``, ``external_work``, ``friction_dissipation`` (since
-        t = 0) and ``numerical`` (the integrator's remainder) [J].
+        ``kinetic``, ``strain``, ``external_work``, ``active_work`` (the active
+        moments'), ``friction_dissipation`` (since t = 0) and ``numerical`` (the
+        integrator's remainder) [J].
     step_time, step_dt : (S,) ndarray
         End time and size of each accepted step [s].
     newton_iterations : (S,) ndarray

@@ -8,7 +8,7 @@ import numpy as np
 
 from . import _core
 from .floor import RoughPlane
-from .loads import NodalForce, Torque
+from .loads import ActiveMoment, NodalForce, Torque
 from .mesh import HexMesh
 from .results import Results
 
@@ -24,18 +24,19 @@ class Simulation:
     material : StVenantKirchhoff or NeoHookean
     floor : RoughPlane or None
         None: a free, floating body (no contact, no friction).
-    loads : sequence of EndTorque, SectionTorque or NodalForce
-        Magnitudes as numbers (constant) or time programs.
+    loads : sequence of EndTorque, SectionTorque, NodalForce or ActiveMoment
+        Magnitudes as numbers (constant), time programs or callables.
     gravity : float
         g [m/s²]: body force −g e_Y (the default 9.81). On a floor the run starts from
         the static equilibrium under the weight.
     element : {"stabilized", "plain"}
     clamp : str, sequence of int, or None
         Node set or node ids held fixed (besides the floor's u_Y = 0).
-    integrator : {"trapezoidal", "hht", "incremental"}
+    integrator : {"trapezoidal", "hht", "midpoint", "incremental"}
         ``"trapezoidal"`` (default): Newmark β = 1/4, γ = 1/2 with full Newton at every
         step. ``"hht"``: HHT-α with `alpha` ∈ [−1/3, 0] (numerical damping of high
-        frequencies). ``"incremental"``: the paper's (3.12), one linearized increment
+        frequencies). ``"midpoint"``: the implicit midpoint rule, which conserves linear
+        and angular momentum exactly under internal forces. ``"incremental"``: the paper's (3.12), one linearized increment
         per step with no equilibrium correction (drifts; kept to compare).
     alpha : float
         HHT-α parameter (used with ``integrator="hht"``).
@@ -52,8 +53,8 @@ class Simulation:
             raise ValueError(f"material must be StVenantKirchhoff or NeoHookean, got {type(material).__name__}")
         self.loads = list(loads)
         for load in self.loads:
-            if not isinstance(load, Torque + (NodalForce,)):
-                raise ValueError(f"loads must be EndTorque, SectionTorque or NodalForce, got {load!r}")
+            if not isinstance(load, Torque + (NodalForce, ActiveMoment)):
+                raise ValueError(f"loads must be EndTorque, SectionTorque, NodalForce or ActiveMoment, got {load!r}")
         if not (isinstance(gravity, (int, float)) and math.isfinite(gravity) and gravity >= 0):
             raise ValueError(f"gravity must be a finite number >= 0 [m/s²], got {gravity!r}")
         self.body, self.material, self.floor = body, material, floor
@@ -116,6 +117,7 @@ class Simulation:
         mesh = self.body
         torques = [load for load in self.loads if isinstance(load, Torque)]
         forces = [load for load in self.loads if isinstance(load, NodalForce)]
+        active = [load._active(mesh) for load in self.loads if isinstance(load, ActiveMoment)]
         couples = [load._couple(mesh) for load in torques]
         clamped = []
         if self.clamp is not None:
@@ -124,7 +126,7 @@ class Simulation:
         sim = _core.Simulation(
             mesh._mesh, self.material, self.element, self.floor._plane if self.floor else None, "bottom",
             couples, [load.program for load in torques], [(f._node_ids(mesh), f.force) for f in forces],
-            [f.program for f in forces], self.gravity, clamped, self.integrator, self.alpha,
+            [f.program for f in forces], active, self.gravity, clamped, self.integrator, self.alpha,
             dt, dt_min, first_step, 1.5, float(tolerance), int(max_iterations), linear_solver)
         velocity = None
         if initial_velocity is not None:

@@ -32,7 +32,7 @@ def test_programs_compose():
     (lambda: pg.PulseTrain(pg.Sine(1.0, 1.0), period=-1.0), "period"),
     (lambda: pg.PulseTrain(pg.Sine(1.0, 1.0), period=1.0, count=-2), "count"),
     (lambda: pg.PiecewiseLinear([0.0, 1.0], [0.0, math.nan]), "non-finite"),
-    (lambda: pg.as_program("fast"), "number or"),
+    (lambda: pg.as_program("fast"), "a number, an elastoslide.programs program or a callable"),
 ])
 def test_bad_parameters_are_named(make, word):
     with pytest.raises(ValueError, match=word):

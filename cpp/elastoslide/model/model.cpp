@@ -19,13 +19,15 @@ std::vector<std::vector<Index>> coupled_groups(const std::vector<SectionCouple>&
 }  // namespace
 
 Model::Model(HexMesh mesh, Material material, ElementTechnology technology, std::vector<NodeComponent> constrained,
-             std::vector<SectionCouple> couples, std::vector<NodalLoad> nodal_loads)
+             std::vector<SectionCouple> couples, std::vector<NodalLoad> nodal_loads,
+             std::vector<ActiveMoment> active_moments)
     : mesh_(std::move(mesh)),
       material_(std::move(material)),
       technology_(technology),
       dofs_(mesh_.num_nodes(), constrained),
       couples_(std::move(couples)),
       nodal_loads_(std::move(nodal_loads)),
+      active_moments_(std::move(active_moments)),
       assembler_(mesh_, dofs_, coupled_groups(couples_)) {
   const Index ne = mesh_.num_elements();
   for (const NodalLoad& load : nodal_loads_)
@@ -50,10 +52,27 @@ Mat83 Model::element_displacement(const NodeArray& u, Index e) const {
   return ue;
 }
 
-// Calls fn(e, result) for every element in parallel (colour by colour); false if any
-// element is inadmissible.
+void Model::check(const LoadState& loads) const {
+  require(loads.couple_moments.size() == couples_.size(),
+          "expected " + std::to_string(couples_.size()) + " couple moments, got " +
+              std::to_string(loads.couple_moments.size()));
+  require(loads.nodal_load_factors.empty() || loads.nodal_load_factors.size() == nodal_loads_.size(),
+          "expected " + std::to_string(nodal_loads_.size()) + " nodal load factors, got " +
+              std::to_string(loads.nodal_load_factors.size()));
+  require(loads.active_moments.empty() || loads.active_moments.size() == active_moments_.size(),
+          "expected " + std::to_string(active_moments_.size()) + " active moment samples, got " +
+              std::to_string(loads.active_moments.size()));
+  for (std::size_t k = 0; k < loads.active_moments.size(); ++k)
+    require(loads.active_moments[k].size() == active_moments_[k].stations().size(),
+            "active moment " + std::to_string(k) + " needs " + std::to_string(active_moments_[k].stations().size()) +
+                " station values, got " + std::to_string(loads.active_moments[k].size()));
+}
+
+// Calls fn(e, result) for every element in parallel (colour by colour): the elastic
+// element plus the active moments' forces; false if any element is inadmissible.
 template <class Law, class Fn>
-bool Model::for_each_element_result(const Law& law, const NodeArray& u, bool with_tangent, Fn&& fn) const {
+bool Model::for_each_element_result(const Law& law, const NodeArray& u, const LoadState& loads, bool with_tangent,
+                                    Fn&& fn) const {
   const Law stab = law.with_constants(stabilization_constants(law.constants()));
   std::atomic<bool> ok{true};
   auto element = [&](Index e, ElementResult& r) {
@@ -62,19 +81,17 @@ bool Model::for_each_element_result(const Law& law, const NodeArray& u, bool wit
                           ? plain_element(law, geometry_[e], ue, with_tangent, r)
                           : stabilized_element(law, stab, phi_[e], geometry_[e], ue, with_tangent, r);
     if (!good) ok.store(false, std::memory_order_relaxed);
+    for (std::size_t k = 0; k < loads.active_moments.size(); ++k)
+      active_moments_[k].add_element(e, geometry_[e], ue, loads.active_moments[k], r.force,
+                                     with_tangent ? &r.tangent : nullptr);
   };
   fn(element);
   return ok.load();
 }
 
 NodeArray Model::external_forces(const NodeArray& displacement, const LoadState& loads) const {
-  require(loads.couple_moments.size() == couples_.size(),
-          "expected " + std::to_string(couples_.size()) + " couple moments, got " +
-              std::to_string(loads.couple_moments.size()));
+  check(loads);
   NodeArray f = nodal_masses_ * loads.body_acceleration.transpose();
-  require(loads.nodal_load_factors.empty() || loads.nodal_load_factors.size() == nodal_loads_.size(),
-          "expected " + std::to_string(nodal_loads_.size()) + " nodal load factors, got " +
-              std::to_string(loads.nodal_load_factors.size()));
   for (std::size_t k = 0; k < nodal_loads_.size(); ++k) {
     const Scalar factor = loads.nodal_load_factors.empty() ? 1.0 : loads.nodal_load_factors[k];
     for (Index n : nodal_loads_[k].nodes) f.row(n) += factor * nodal_loads_[k].force.transpose();
@@ -89,10 +106,11 @@ NodeArray Model::external_forces(const NodeArray& displacement, const LoadState&
 Evaluation Model::evaluate(const NodeArray& displacement, const LoadState& loads, VecX& residual,
                            SparseMatrix* tangent) const {
   Evaluation out;
+  check(loads);
   std::vector<Scalar> energy(mesh_.num_elements());
   out.admissible = std::visit(
       [&](const auto& law) {
-        return for_each_element_result(law, displacement, tangent != nullptr, [&](auto&& element) {
+        return for_each_element_result(law, displacement, loads, tangent != nullptr, [&](auto&& element) {
           auto fn = [&](Index e, Vec24& f, Mat24& k) {
             ElementResult r;
             element(e, r);
@@ -133,7 +151,7 @@ NodeArray Model::nodal_residual(const NodeArray& displacement, const LoadState& 
   NodeArray r = -external_forces(displacement, loads);
   std::visit(
       [&](const auto& law) {
-        for_each_element_result(law, displacement, false, [&](auto&& element) {
+        for_each_element_result(law, displacement, loads, false, [&](auto&& element) {
           // Serial: runs once per load step, for reactions.
           for (Index e = 0; e < mesh_.num_elements(); ++e) {
             ElementResult res;
@@ -144,6 +162,19 @@ NodeArray Model::nodal_residual(const NodeArray& displacement, const LoadState& 
       },
       material_);
   return r;
+}
+
+NodeArray Model::active_forces(const NodeArray& displacement, const LoadState& loads) const {
+  check(loads);
+  NodeArray f = NodeArray::Zero(mesh_.num_nodes(), 3);
+  for (std::size_t k = 0; k < loads.active_moments.size(); ++k)
+    for (Index e = 0; e < mesh_.num_elements(); ++e) {
+      Vec24 fe = Vec24::Zero();
+      active_moments_[k].add_element(e, geometry_[e], element_displacement(displacement, e), loads.active_moments[k],
+                                     fe, nullptr);
+      for (int a = 0; a < 8; ++a) f.row(mesh_.elements(e, a)) += fe.segment<3>(3 * a).transpose();
+    }
+  return f;
 }
 
 void Model::element_strain_stress(const NodeArray& displacement,

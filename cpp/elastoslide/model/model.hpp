@@ -1,8 +1,8 @@
 #pragma once
 /// @file model.hpp
 /// The one orchestrator of residual and tangent: the solid (mesh, material, element
-/// technology, reference geometry computed once), its constraints, and its loads
-/// (section couples, body force). It decides the order of operations; kernels
+/// technology, reference geometry computed once), its constraints, its loads (section
+/// couples, nodal loads, body force) and its internal active moments. It decides the order of operations; kernels
 /// compute, the assembler scatters.
 
 #include <memory>
@@ -11,6 +11,7 @@
 #include "elastoslide/assembly/assembler.hpp"
 #include "elastoslide/assembly/dof_map.hpp"
 #include "elastoslide/element/hex8_kernel.hpp"
+#include "elastoslide/loads/active_moment.hpp"
 #include "elastoslide/loads/section_couple.hpp"
 #include "elastoslide/material/material.hpp"
 #include "elastoslide/mesh/hex_mesh.hpp"
@@ -27,6 +28,8 @@ struct NodalLoad {
 struct LoadState {
   std::vector<Scalar> couple_moments;  ///< one per couple, about +Y [N·m]
   std::vector<Scalar> nodal_load_factors;  ///< one per nodal load; empty = all 1
+  /// One per active moment: M_a at its stations [N·m]; empty = no muscle activity.
+  std::vector<std::vector<Scalar>> active_moments;
   Vec3 body_acceleration = Vec3::Zero();  ///< body force per unit mass, e.g. (0, −g, 0) [m/s²]
   /// Displacement of the constrained DOFs (N×3; other entries ignored); empty = zero [m].
   NodeArray prescribed_displacement;
@@ -42,7 +45,8 @@ class Model {
 public:
   /// `constrained`: (node, component) pairs held at zero displacement.
   Model(HexMesh mesh, Material material, ElementTechnology technology, std::vector<NodeComponent> constrained,
-        std::vector<SectionCouple> couples, std::vector<NodalLoad> nodal_loads = {});
+        std::vector<SectionCouple> couples, std::vector<NodalLoad> nodal_loads = {},
+        std::vector<ActiveMoment> active_moments = {});
 
   const HexMesh& mesh() const { return mesh_; }
   const Material& material() const { return material_; }
@@ -51,6 +55,7 @@ public:
   const Assembler& assembler() const { return assembler_; }
   const std::vector<SectionCouple>& couples() const { return couples_; }
   const std::vector<NodalLoad>& nodal_loads() const { return nodal_loads_; }
+  const std::vector<ActiveMoment>& active_moments() const { return active_moments_; }
   /// Reference geometry of element e (Gauss-point gradients, volumes).
   const hex8::Geometry& geometry(Index e) const { return geometry_[e]; }
   /// Lumped nodal masses Σ_e ∫ ρ N_a dV [kg] (the row sums of the consistent mass).
@@ -63,7 +68,8 @@ public:
   /// M v on every node (N×3) for a full velocity field (N×3): the nodal momenta [kg·m/s].
   NodeArray mass_times(const NodeArray& velocity) const;
 
-  /// Residual r = f_int(u) − f_ext(u) on the free DOFs (size num_free) and, if
+  /// Residual r = f_int(u) + f_a(u) − f_ext(u) on the free DOFs (f_a the active moments'
+  /// forces) (size num_free) and, if
   /// `tangent` is given (a copy of assembler().pattern()), ∂r/∂u there.
   Evaluation evaluate(const NodeArray& displacement, const LoadState& loads, VecX& residual,
                       SparseMatrix* tangent) const;
@@ -74,6 +80,10 @@ public:
 
   /// External nodal forces f_ext at `displacement` (N×3) [N].
   NodeArray external_forces(const NodeArray& displacement, const LoadState& loads) const;
+
+  /// Nodal forces f_a of the active moments on the internal side of the balance (N×3)
+  /// [N]: the muscles' work on the body over an increment du is −f_a · du.
+  NodeArray active_forces(const NodeArray& displacement, const LoadState& loads) const;
 
   /// Green strain E and Cauchy stress σ = F S Fᵀ / J of each element at its mean
   /// deformation gradient F̄ (the stabilized element's stress point), as E×6 Voigt
@@ -89,7 +99,9 @@ public:
 
 private:
   template <class Law, class Fn>
-  bool for_each_element_result(const Law& law, const NodeArray& u, bool with_tangent, Fn&& fn) const;
+  bool for_each_element_result(const Law& law, const NodeArray& u, const LoadState& loads, bool with_tangent,
+                               Fn&& fn) const;
+  void check(const LoadState& loads) const;
   Mat83 element_displacement(const NodeArray& u, Index e) const;
 
   HexMesh mesh_;
@@ -98,6 +110,7 @@ private:
   DofMap dofs_;
   std::vector<SectionCouple> couples_;
   std::vector<NodalLoad> nodal_loads_;
+  std::vector<ActiveMoment> active_moments_;
   Assembler assembler_;
   std::vector<hex8::Geometry> geometry_;
   std::vector<Scalar> phi_;  // stabilization parameter per element

@@ -60,7 +60,7 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
     contact_.emplace(mesh, mesh.face_set(floor->face_set));
   }
   model_ = std::make_unique<Model>(std::move(mesh), std::move(material), technology, held, loads_.couples,
-                                   loads_.nodal_loads);
+                                   loads_.nodal_loads, loads_.active_moments);
   mass_ = model_->assembler().pattern();
   model_->assemble_mass(mass_);
   tangent_ = model_->assembler().pattern();
@@ -89,6 +89,12 @@ LoadState Simulation::loads_at(Scalar t) const {
   LoadState s;
   for (const Program& p : loads_.couple_programs) s.couple_moments.push_back(p->value(t));
   for (const Program& p : loads_.nodal_programs) s.nodal_load_factors.push_back(p->value(t));
+  s.active_moments.resize(loads_.active_moments.size());
+  for (std::size_t k = 0; k < loads_.active_moments.size(); ++k) {
+    loads_.active_moments[k].sample(t, s.active_moments[k]);
+    for (Scalar m : s.active_moments[k])
+      require(std::isfinite(m), "active moment " + std::to_string(k) + " is not finite at t = " + std::to_string(t));
+  }
   s.body_acceleration = Vec3(0, -loads_.gravity, 0);
   return s;
 }
@@ -165,7 +171,7 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
     const auto pins = preload_pins(model_->mesh(), contact_->nodes());
     pinned.insert(pinned.end(), pins.begin(), pins.end());
     const Model preload(model_->mesh(), model_->material(), model_->technology(), pinned, model_->couples(),
-                        model_->nodal_loads());
+                        model_->nodal_loads(), model_->active_moments());
     StaticOptions statics;
     statics.steps = 2;
     statics.linear_solver = options_.linear_solver;
@@ -198,6 +204,7 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
     }
   }
   f_ext_ = model_->external_forces(model_->displacement_from_free(u_, loads), loads);
+  f_active_ = model_->active_forces(model_->displacement_from_free(u_, loads), loads);
   drift_ = VecX::Zero(u_.size());
   energy_ = Energies{};
   energy_.kinetic = 0.5 * v_.dot(mass_ * v_);
@@ -209,23 +216,35 @@ bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
   const IntegratorParameters& p = options_.integrator;
   const Scalar cm = 1 / (p.beta * h * h), cv = p.gamma / (p.beta * h), w = 1 + p.alpha;
   const VecX un = u_, vn = v_, an = a_, fn = forces_;
+  const bool midpoint = p.scheme == TimeScheme::midpoint;
   const LoadState loads = loads_at(time_ + h);
+  const LoadState mid_loads = midpoint ? loads_at(time_ + 0.5 * h) : LoadState{};
   auto kinematics = [&](const VecX& x, VecX& acc, VecX& vel) {
     acc = cm * (x - un - h * vn) - (0.5 / p.beta - 1) * an;
     vel = vn + h * ((1 - p.gamma) * an + p.gamma * acc);
   };
   VecX acc, vel, fric, g;
-  // Newton's system; it keeps G, f_C and the strain energy of its last evaluation,
-  // which is the accepted state when Newton converges.
+  // Newton's system; for Newmark/HHT it keeps G, f_C and the strain energy of its last
+  // evaluation, which is the accepted state when Newton converges.
   struct System {
     std::function<bool(const VecX&, VecX&, SparseMatrix*)> fn;
     bool evaluate(const VecX& x, VecX& r, SparseMatrix* k) { return fn(x, r, k); }
   } system{[&](const VecX& x, VecX& r, SparseMatrix* k) {
     kinematics(x, acc, vel);
-    if (!evaluate(x, vel, acc, loads, r, k, w, cv, &fric)) return false;
-    g = r;
-    r = w * g + mass_ * acc - p.alpha * fn;
-    if (k) Eigen::Map<VecX>(k->valuePtr(), k->nonZeros()) += cm * Eigen::Map<const VecX>(mass_.valuePtr(), mass_.nonZeros());
+    Scalar mass_scale = cm;
+    if (midpoint) {
+      // M (a_n + a_{n+1}) / 2 + G(u_{n+½}, v_{n+½}) = 0, i.e. M Δv / h = −G at the midpoint.
+      if (!evaluate(0.5 * (un + x), 0.5 * (vn + vel), acc, mid_loads, r, k, 0.5, cv, &fric)) return false;
+      r += 0.5 * (mass_ * (an + acc));
+      mass_scale = 0.5 * cm;
+    } else {
+      if (!evaluate(x, vel, acc, loads, r, k, w, cv, &fric)) return false;
+      g = r;
+      r = w * g + mass_ * acc - p.alpha * fn;
+    }
+    if (k)
+      Eigen::Map<VecX>(k->valuePtr(), k->nonZeros()) +=
+          mass_scale * Eigen::Map<const VecX>(mass_.valuePtr(), mass_.nonZeros());
     return true;
   }};
   // Constant-velocity predictor: the constant-acceleration one can invert elements
@@ -236,6 +255,8 @@ bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
   report = newton_solve(system, x, tangent_, *solver_, reference, options_.newton);
   if (!report.converged) return false;
   kinematics(x, acc, vel);
+  // The midpoint rule's Newton saw the midpoint: evaluate the step-end state once.
+  if (midpoint && !evaluate(x, vel, acc, loads, g, nullptr, 1, 0, &fric)) return false;
   accept(x, vel, acc, g, fric, loads);
   return true;
 }
@@ -285,11 +306,14 @@ bool Simulation::incremental_step(Scalar h, NewtonReport& report) {
 void Simulation::accept(const VecX& u, const VecX& v, const VecX& a, const VecX& forces, const VecX& friction,
                         const LoadState& loads) {
   const VecX du = u - u_;
-  const NodeArray f_ext = model_->external_forces(model_->displacement_from_free(u, loads), loads);
+  const NodeArray u_full = model_->displacement_from_free(u, loads);
+  const NodeArray f_ext = model_->external_forces(u_full, loads);
+  const NodeArray f_active = model_->active_forces(u_full, loads);
   const LoadState none;
   const NodeArray du_full = model_->displacement_from_free(du, none);
-  // Trapezoidal work of the external and friction forces over the step.
+  // Trapezoidal work of the external, active and friction forces over the step.
   energy_.external_work += 0.5 * dot_full(f_ext_ + f_ext, du_full);
+  energy_.active_work -= 0.5 * dot_full(f_active_ + f_active, du_full);
   energy_.friction_dissipation -= 0.5 * (friction_ + friction).dot(du);
   u_ = u;
   v_ = v;
@@ -297,10 +321,11 @@ void Simulation::accept(const VecX& u, const VecX& v, const VecX& a, const VecX&
   forces_ = forces;
   friction_ = friction;
   f_ext_ = f_ext;
+  f_active_ = f_active;
   if (contact_ && plane_->normal_pressure == NormalPressure::reaction) update_reaction_normal(u_, a_, loads);
   energy_.kinetic = 0.5 * v_.dot(mass_ * v_);
   energy_.strain = strain_energy_;
-  energy_.numerical = energy_.external_work - energy_.friction_dissipation -
+  energy_.numerical = energy_.external_work + energy_.active_work - energy_.friction_dissipation -
                       (energy_.kinetic + energy_.strain - initial_.kinetic - initial_.strain);
 }
 
@@ -316,12 +341,12 @@ void Simulation::advance(Scalar t_end) {
     if (remaining - h <= 1e-9 * h) h = remaining;
     else if (remaining - h < 0.1 * h) h = 0.5 * remaining;
     const VecX u0 = u_, v0 = v_, a0 = a_, f0 = forces_, fr0 = friction_, d0 = drift_;
-    const NodeArray e0 = f_ext_;
+    const NodeArray e0 = f_ext_, fa0 = f_active_;
     const Energies en0 = energy_;
     NewtonReport report;
     bool ok = false;
     try {
-      ok = options_.integrator.scheme == TimeScheme::newmark ? newmark_step(h, report) : incremental_step(h, report);
+      ok = options_.integrator.scheme == TimeScheme::incremental ? incremental_step(h, report) : newmark_step(h, report);
     } catch (const SolverError& e) {
       report.failure = e.what();
     }
@@ -331,7 +356,7 @@ void Simulation::advance(Scalar t_end) {
       if (h >= dt_ && report.iterations <= options_.easy_iterations) dt_ = std::min(dt_ * options_.growth, options_.dt);
       continue;
     }
-    u_ = u0, v_ = v0, a_ = a0, forces_ = f0, friction_ = fr0, drift_ = d0, f_ext_ = e0, energy_ = en0;
+    u_ = u0, v_ = v0, a_ = a0, forces_ = f0, friction_ = fr0, drift_ = d0, f_ext_ = e0, f_active_ = fa0, energy_ = en0;
     history = report.residual_norms;
     dt_ = 0.5 * h;
     if (dt_ < options_.dt_min)
@@ -362,6 +387,7 @@ void Simulation::restore(const SimulationState& s) {
   if (!evaluate(u_, v_, a_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the checkpoint's displacement inverts an element");
   f_ext_ = model_->external_forces(model_->displacement_from_free(u_, loads), loads);
+  f_active_ = model_->active_forces(model_->displacement_from_free(u_, loads), loads);
   energy_ = s.energy;
   initial_ = s.initial;
 }

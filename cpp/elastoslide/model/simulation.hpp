@@ -32,13 +32,15 @@ struct FloorSpec {
   std::string face_set = "bottom";
 };
 
-/// Loads of a run: couples and nodal loads with their time programs, gravity g, and
-/// DOFs held fixed (clamps) besides the floor's u_Y = 0.
+/// Loads of a run: couples and nodal loads with their time programs, internal active
+/// moments (with their fields), gravity g, and DOFs held fixed (clamps) besides the
+/// floor's u_Y = 0.
 struct DynamicLoads {
   std::vector<SectionCouple> couples;
   std::vector<Program> couple_programs;  ///< moment [N·m] of each couple over time
   std::vector<NodalLoad> nodal_loads;
   std::vector<Program> nodal_programs;   ///< factor of each nodal load over time
+  std::vector<ActiveMoment> active_moments;
   Scalar gravity = 0;                    ///< g [m/s²]: body force −g e_Y
   std::vector<NodeComponent> clamped;
 };
@@ -56,11 +58,12 @@ struct SimulationOptions {
   LinearSolverKind linear_solver = LinearSolverKind::automatic;
 };
 
-/// Energy account since the start [J]: numerical = external_work − friction_dissipation
-/// − (kinetic + strain − initial kinetic − initial strain), the integrator's own gain
-/// or loss (zero for an exact integrator).
+/// Energy account since the start [J]: numerical = external_work + active_work −
+/// friction_dissipation − (kinetic + strain − initial kinetic − initial strain), the
+/// integrator's own gain or loss (zero for an exact integrator). active_work is the
+/// muscles' (the active moments') work on the body.
 struct Energies {
-  Scalar kinetic = 0, strain = 0, external_work = 0, friction_dissipation = 0, numerical = 0;
+  Scalar kinetic = 0, strain = 0, external_work = 0, friction_dissipation = 0, numerical = 0, active_work = 0;
 };
 
 /// Row-major C×2 array: per contact point, the (X, Z) components.
@@ -153,6 +156,7 @@ private:
   VecX forces_;        // F_n = f_int − f_ext − f_C at the current state (free DOFs), for HHT
   VecX friction_;      // f_C at the current state (free DOFs)
   NodeArray f_ext_;    // external forces at the current state (N×3)
+  NodeArray f_active_; // active moments' forces at the current state (N×3)
   VecX drift_;         // incremental scheme: accumulated linearization error of F
   Scalar strain_energy_ = 0;
   Energies energy_, initial_;

@@ -14,6 +14,8 @@ LoadState scaled(const Model& model, const LoadState& loads, Scalar factor) {
   if (s.nodal_load_factors.empty()) s.nodal_load_factors.assign(model.nodal_loads().size(), 1.0);
   for (Scalar& f : s.nodal_load_factors) f *= factor;
   for (Scalar& m : s.couple_moments) m *= factor;
+  for (auto& field : s.active_moments)
+    for (Scalar& m : field) m *= factor;
   s.body_acceleration *= factor;
   s.prescribed_displacement *= factor;
   return s;

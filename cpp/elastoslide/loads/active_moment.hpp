@@ -1,0 +1,53 @@
+#pragma once
+/// @file active_moment.hpp
+/// An internal active (muscle) bending moment M_a(Z, t) about +Y, applied as an active
+/// fibre stress along the body's axis: the second Piola–Kirchhoff stress
+///   S_a = σ_a e_Z ⊗ e_Z,   σ_a(X, Z, t) = M_a(Z, t) (X − X̄) / I,
+/// linear across the width, whose resultant on every cross-section is the bending
+/// moment M_a (∫ σ_a (X − X̄) dA = M_a) with no axial force. M_a > 0 tensions the +X
+/// side: the body curves toward +X, as under a tail couple −M_a with a head couple +M_a.
+///
+/// Being a stress, it adds ∫ σ_a E_ZZ dV to the potential, whose nodal forces
+///   f_a = ∫ σ_a (∂N_a/∂Z) F e_Z dV
+/// sum to zero and have zero moment about any point for any deformation (F S_a Fᵀ is
+/// symmetric): muscles move the body only through friction. The load stiffness is
+/// ∫ σ_a (∂N_a/∂Z)(∂N_b/∂Z) dV · 1 (symmetric, within the element).
+///
+/// The body is taken as prismatic along Z: X̄ = ∫ X dV / V and I = ∫ (X − X̄)² dV / L,
+/// L its length (exact for the beam). σ_a is evaluated at the 2×2×2 Gauss points,
+/// with M_a sampled at their distinct Z (the stations).
+
+#include <vector>
+
+#include "elastoslide/element/hex8.hpp"
+#include "elastoslide/loads/moment_field.hpp"
+#include "elastoslide/mesh/hex_mesh.hpp"
+
+namespace elastoslide {
+
+class ActiveMoment {
+public:
+  ActiveMoment(const HexMesh& mesh, Field field);
+
+  /// Distinct Z of the Gauss points, increasing [m]: where M_a is sampled.
+  const std::vector<Scalar>& stations() const { return stations_; }
+  /// M_a at the stations at time t into `moments` [N·m].
+  void sample(Scalar t, std::vector<Scalar>& moments) const { field_->sample(t, stations_, moments); }
+  Scalar centroid() const { return centroid_; }            ///< X̄ [m]
+  Scalar second_moment() const { return second_moment_; }  ///< I [m⁴]
+
+  /// Adds element e's active nodal forces f_a (24) and, if `tangent`, their stiffness,
+  /// for the moments `moments` at the stations; `geometry` is the element's, `u` its
+  /// nodal displacements.
+  void add_element(Index e, const hex8::Geometry& geometry, const Mat83& u, const std::vector<Scalar>& moments,
+                   Vec24& force, Mat24* tangent) const;
+
+private:
+  Field field_;
+  std::vector<Scalar> stations_;
+  std::vector<Index> station_of_;  // per Gauss point (8 e + q)
+  std::vector<Scalar> lever_;      // (X_q − X̄) / I per Gauss point [1/m³]
+  Scalar centroid_ = 0, second_moment_ = 0;
+};
+
+}  // namespace elastoslide

@@ -1,0 +1,210 @@
+// Active (muscle) moment: its nodal forces are those of the end couples −M (tail),
+// +M (head) on the undeformed beam (1e-12), sum to zero and have zero moment on any
+// deformed shape (1e-12), its load stiffness is ∂f/∂u by central differences; a
+// uniform M_a rolls a clamped beam into the elastica arc of curvature M/EI; and a
+// floating, frictionless body driven by a travelling wave keeps its centre of mass and
+// its zero angular momentum.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <iostream>
+
+#include "elastoslide/error.hpp"
+#include "elastoslide/loads/active_moment.hpp"
+#include "elastoslide/mesh/box_mesh.hpp"
+#include "elastoslide/model/simulation.hpp"
+#include "elastoslide/model/static_solver.hpp"
+#include "fd_check.hpp"
+
+using namespace elastoslide;
+
+namespace {
+
+constexpr Scalar l = 0.1, b = 0.005, h = 0.005;
+const ElasticConstants paper(1.7e8, 0.48, 1.7e3);
+
+Field uniform(Scalar m) { return std::make_shared<UniformField>(std::make_shared<ConstantProgram>(m)); }
+
+// The active moment's nodal forces f_a (internal side) at displacement u.
+NodeArray active_forces(const HexMesh& mesh, const ActiveMoment& active, const NodeArray& u, Scalar t) {
+  std::vector<Scalar> moments;
+  active.sample(t, moments);
+  NodeArray f = NodeArray::Zero(mesh.num_nodes(), 3);
+  for (Index e = 0; e < mesh.num_elements(); ++e) {
+    Mat83 ue;
+    for (int a = 0; a < 8; ++a) ue.row(a) = u.row(mesh.elements(e, a));
+    Vec24 fe = Vec24::Zero();
+    active.add_element(e, hex8::geometry(mesh.element_nodes(e)), ue, moments, fe, nullptr);
+    for (int a = 0; a < 8; ++a) f.row(mesh.elements(e, a)) += fe.segment<3>(3 * a).transpose();
+  }
+  return f;
+}
+
+// A large deformation: bending into an arc in the XZ plane, a stretch, a shear, then a
+// rigid rotation about an oblique axis.
+NodeArray deformed(const HexMesh& mesh) {
+  const Mat3 r = Eigen::AngleAxisd(0.7, Vec3(0.3, 1.0, 0.2).normalized()).toRotationMatrix();
+  NodeArray u(mesh.num_nodes(), 3);
+  for (Index n = 0; n < mesh.num_nodes(); ++n) {
+    const Vec3 x0 = mesh.nodes.row(n).transpose();
+    const Scalar phi = 2.0 * x0[2] / l, radius = l / 2.0;
+    Vec3 x((radius + x0[0]) * (1 - std::cos(phi)) + 0.1 * x0[1], 1.1 * x0[1], (radius + x0[0]) * std::sin(phi));
+    u.row(n) = (r * x - x0).transpose();
+  }
+  return u;
+}
+
+TEST(ActiveMoment, SectionPropertiesAreTheBeams) {
+  const HexMesh mesh = make_beam_mesh(l, b, h, 10, 2, 2);
+  const ActiveMoment active(mesh, uniform(1.0));
+  EXPECT_NEAR(active.centroid(), 0.0, 1e-15);
+  EXPECT_NEAR(active.second_moment(), b * b * b * h / 12, 1e-12 * b * b * b * h / 12);
+  EXPECT_EQ(active.stations().size(), 20u);  // two Gauss layers per element along Z
+}
+
+TEST(ActiveMoment, UniformFieldEqualsOppositeEndCouples) {
+  // Interior contributions cancel: what remains are the end sections' couple forces,
+  // f_a = −(f_head(+M) + f_tail(−M)), the couples on the external side.
+  const HexMesh mesh = make_beam_mesh(l, b, h, 10, 2, 3);
+  const Scalar m = 2e-3;
+  const ActiveMoment active(mesh, uniform(m));
+  const NodeArray fa = active_forces(mesh, active, NodeArray::Zero(mesh.num_nodes(), 3), 0.0);
+  NodeArray couples = NodeArray::Zero(mesh.num_nodes(), 3);
+  SectionCouple(mesh, mesh.face_set("head"), false).add_forces(mesh.nodes, m, couples);
+  SectionCouple(mesh, mesh.face_set("tail"), false).add_forces(mesh.nodes, -m, couples);
+  EXPECT_LT((fa + couples).norm(), 1e-12 * couples.norm());
+}
+
+TEST(ActiveMoment, ForcesAreSelfEquilibratedOnAnyShape) {
+  const HexMesh mesh = make_beam_mesh(l, b, h, 12, 2, 2);
+  const auto wave = std::make_shared<TravellingWave>(3e-3, 0.5, 0.07, 0.4, std::make_shared<ConstantProgram>(1.0));
+  const ActiveMoment active(mesh, wave);
+  const NodeArray u = deformed(mesh);
+  const NodeArray x = mesh.nodes + u;
+  const NodeArray f = active_forces(mesh, active, u, 0.13);
+  Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+  Scalar scale = 0;
+  for (Index n = 0; n < mesh.num_nodes(); ++n) {
+    force += f.row(n).transpose();
+    moment += x.row(n).transpose().cross(f.row(n).transpose());
+    scale += f.row(n).norm();
+  }
+  ASSERT_GT(scale, 0);
+  EXPECT_LT(force.norm(), 1e-12 * scale);
+  EXPECT_LT(moment.norm(), 1e-12 * scale * l);
+}
+
+TEST(ActiveMoment, LoadStiffnessIsTheForceDerivative) {
+  const HexMesh mesh = make_beam_mesh(l, b, h, 2, 1, 1);
+  const auto wave = std::make_shared<TravellingWave>(3e-3, 0.5, 0.07, 0.4, std::make_shared<ConstantProgram>(1.0));
+  const ActiveMoment active(mesh, wave);
+  std::vector<Scalar> moments;
+  active.sample(0.2, moments);
+  const NodeArray u = deformed(mesh);
+  const hex8::Geometry g = hex8::geometry(mesh.element_nodes(1));
+  Mat83 ue;
+  for (int a = 0; a < 8; ++a) ue.row(a) = u.row(mesh.elements(1, a));
+  Vec24 f = Vec24::Zero();
+  Mat24 k = Mat24::Zero();
+  active.add_element(1, g, ue, moments, f, &k);
+  auto force = [&](const Eigen::VectorXd& q) {
+    Mat83 uq;
+    for (int a = 0; a < 8; ++a) uq.row(a) = q.segment<3>(3 * a).transpose();
+    Vec24 fq = Vec24::Zero();
+    active.add_element(1, g, uq, moments, fq, nullptr);
+    return Eigen::VectorXd(fq);
+  };
+  Eigen::VectorXd q(24);
+  for (int a = 0; a < 8; ++a) q.segment<3>(3 * a) = ue.row(a).transpose();
+  EXPECT_LT(elastoslide::testing::relative_error(k, elastoslide::testing::fd_jacobian(force, q, 1e-7)), 1e-7);
+  EXPECT_LT((k - k.transpose()).norm(), 1e-14 * k.norm());
+}
+
+TEST(ActiveMoment, UniformMomentRollsAClampedBeamIntoTheElastica) {
+  // Clamped tail, M_a = 2π E I / l: the free part bends at κ = M/EI; the head centroid
+  // lies on the circle of the elastica, as under a follower head couple (the paper beam,
+  // 40×2×2, ν = 0.48: 0.24 % of l at π/2 and 1.34 % at π for the couple).
+  const HexMesh mesh = make_beam_mesh(l, b, h, 40, 2, 2);
+  std::vector<NodeComponent> clamp;
+  for (Index n : mesh.node_set("tail"))
+    for (int i = 0; i < 3; ++i) clamp.push_back({n, i});
+  const Scalar inertia = b * b * b * h / 12, m = 2 * M_PI * paper.young * inertia / l;
+  ActiveMoment active(mesh, uniform(m));
+  LoadState loads;
+  loads.active_moments.emplace_back();
+  active.sample(0, loads.active_moments[0]);
+  const Model model(mesh, StVenantKirchhoff(paper), ElementTechnology::stabilized, clamp, {}, {}, {active});
+  StaticOptions options;
+  options.steps = 20;
+  const StaticResult r = solve_static(model, loads, options);
+  ASSERT_TRUE(r.completed) << r.failure;
+  const std::vector<Index> head = mesh.node_set("head");
+  for (std::size_t k : {4u, 9u}) {
+    Vec3 tip = Vec3::Zero();
+    for (Index n : head) tip += (mesh.nodes.row(n) + r.displacements[k].row(n)).transpose() / head.size();
+    const Scalar theta = 2 * M_PI * r.load_factors[k];
+    const Scalar error = std::hypot(tip[0] - l * (1 - std::cos(theta)) / theta, tip[2] - l * std::sin(theta) / theta) / l;
+    std::cout << "[active roll-up 40x2x2] theta/pi = " << theta / M_PI << "  tip error / l = " << error << "\n";
+    EXPECT_LT(error, k == 4 ? 0.005 : 0.02);
+  }
+}
+
+struct FloatingRun {
+  Scalar com_drift, angular_momentum, bend;  // max |c − c₀|, max |L| / Σ m_a |x_a − c| |v_a|, max |u_x|
+};
+
+// No floor, no gravity: a serpenoid wave (A = 3e-2 N·m, one wavelength over the body,
+// ramped in over 0.05 s) bends the paper beam 20×2×2 for 0.15 s; only internal forces act.
+FloatingRun floating_run(IntegratorParameters integrator) {
+  const HexMesh mesh = make_beam_mesh(l, b, h, 20, 2, 2);
+  const Program ramp = std::make_shared<PiecewiseLinear>(std::vector<Scalar>{0, 0.05}, std::vector<Scalar>{0, 1});
+  DynamicLoads loads;
+  loads.active_moments.emplace_back(mesh, std::make_shared<TravellingWave>(3e-2, 0.1, l, 0.0, ramp));
+  SimulationOptions options;
+  options.dt = 1e-3;
+  options.integrator = integrator;
+  Simulation sim(mesh, StVenantKirchhoff(paper), ElementTechnology::stabilized, std::nullopt, loads, options);
+  const NodeArray zero = NodeArray::Zero(mesh.num_nodes(), 3);
+  sim.initialize(&zero, &zero);
+  const Vec3 com0 = sim.snapshot().com;
+  FloatingRun r{0, 0, 0};
+  for (int k = 1; k <= 150; ++k) {
+    sim.advance(k * 1e-3);
+    const Snapshot s = sim.snapshot();
+    const NodeArray x = mesh.nodes + s.displacement;
+    Scalar scale = 0;
+    for (Index n = 0; n < mesh.num_nodes(); ++n)
+      scale += sim.model().nodal_masses()[n] * (x.row(n).transpose() - s.com).norm() * s.velocity.row(n).norm();
+    r.com_drift = std::max(r.com_drift, (s.com - com0).norm());
+    if (scale > 0) r.angular_momentum = std::max(r.angular_momentum, s.angular_momentum.norm() / scale);
+    r.bend = std::max(r.bend, s.displacement.col(0).cwiseAbs().maxCoeff());
+  }
+  return r;
+}
+
+TEST(ActiveMoment, FloatingBodyKeepsItsCentreOfMassAndZeroAngularMomentum) {
+  // The midpoint rule conserves both momenta exactly; the trapezoidal rule conserves the
+  // linear momentum exactly and the angular momentum to O(Δt²) only.
+  const FloatingRun mid = floating_run(midpoint()), trap = floating_run(trapezoidal());
+  std::cout << "[active, floating] midpoint: max |com - com0| / l = " << mid.com_drift / l
+            << "  max |L| / sum m|r||v| = " << mid.angular_momentum << "  max |u_x| / l = " << mid.bend / l
+            << "\n[active, floating] trapezoidal: max |com - com0| / l = " << trap.com_drift / l
+            << "  max |L| / sum m|r||v| = " << trap.angular_momentum << "\n";
+  EXPECT_GT(mid.bend, 0.01 * l);  // the body does move
+  EXPECT_LT(mid.com_drift, 1e-9 * l);
+  EXPECT_LT(mid.angular_momentum, 1e-9);
+  EXPECT_LT(trap.com_drift, 1e-9 * l);
+}
+
+TEST(ActiveMoment, BadFieldsAreRejected) {
+  const Program one = std::make_shared<ConstantProgram>(1.0);
+  EXPECT_THROW(TravellingWave(1.0, 0.0, 0.1, 0.0, one), InputError);
+  EXPECT_THROW(TravellingWave(1.0, 0.5, 0.0, 0.0, one), InputError);
+  EXPECT_THROW(TravellingWave(NAN, 0.5, 0.1, 0.0, one), InputError);
+  EXPECT_THROW(TravellingWave(1.0, 0.5, 0.1, 0.0, nullptr), InputError);
+  const HexMesh mesh = make_beam_mesh(l, b, h, 2, 1, 1);
+  EXPECT_THROW(ActiveMoment(mesh, nullptr), InputError);
+}
+
+}  // namespace

@@ -1,0 +1,89 @@
+"""Actuation from Python: callables as programs and as active moment fields (sampled by
+the core once per step) reproduce the built-in programs exactly; an active moment keeps
+a floating body's centre of mass and balances its energy; bad inputs name the problem."""
+
+import math
+
+import numpy as np
+import pytest
+
+import elastoslide as es
+
+PAPER = dict(young=1.7e8, poisson=0.48, density=1.7e3)
+
+
+def beam(nz=10):
+    return es.Beam(length=0.1, width=0.005, height=0.005, divisions=(nz, 1, 1))
+
+
+def run(loads, floor=None, t_end=0.02, integrator="trapezoidal", gravity=9.81):
+    floor = floor if floor is not None else es.RoughPlane(mu=1.0, epsilon=1e-4)
+    sim = es.Simulation(beam(), es.StVenantKirchhoff(**PAPER), floor, loads, gravity=gravity,
+                        integrator=integrator)
+    return sim.run(t_end=t_end, dt=1e-3, output_interval=5e-3)
+
+
+def test_callable_program_equals_the_builtin_one():
+    builtin = run([es.EndTorque("head", es.programs.Sine(amplitude=2e-3, period=0.05))])
+    callable_ = run([es.EndTorque("head", lambda t: 2e-3 * math.sin(2 * math.pi * t / 0.05))])
+    np.testing.assert_allclose(callable_.positions, builtin.positions, rtol=0, atol=1e-12 * 0.1)
+
+
+def test_callable_field_equals_the_travelling_wave():
+    wave = es.programs.TravellingWave(amplitude=5e-3, period=0.05, wavelength=0.1, phase=0.3)
+    builtin = run([es.ActiveMoment(wave)])
+
+    def field(z, t):
+        return 5e-3 * np.sin(2 * np.pi * (t / 0.05 - z / 0.1) + 0.3)
+
+    custom = run([es.ActiveMoment(field)])
+    np.testing.assert_allclose(custom.positions, builtin.positions, rtol=0, atol=1e-12 * 0.1)
+    # The field object evaluates like the formula.
+    z = np.linspace(0, 0.1, 7)
+    np.testing.assert_allclose(wave(z.tolist(), 0.01), field(z, 0.01), rtol=1e-14, atol=1e-18)
+
+
+def floating_wave_run(integrator):
+    # No floor, no gravity: only internal forces act.
+    wave = es.programs.TravellingWave(amplitude=2e-2, period=0.05, wavelength=0.1,
+                                      envelope=es.programs.PiecewiseLinear([0, 0.02], [0, 1]))
+    sim = es.Simulation(beam(), es.StVenantKirchhoff(**PAPER), None, [es.ActiveMoment(wave)], gravity=0.0,
+                        integrator=integrator)
+    return sim.run(t_end=0.05, dt=1e-3, output_interval=5e-3)
+
+
+def test_active_moment_keeps_a_floating_body_in_place():
+    res = floating_wave_run("midpoint")
+    assert np.abs(res.displacements[:, :, 0]).max() > 1e-3 * 0.1  # it bends
+    np.testing.assert_allclose(res.com, res.com[:1].repeat(len(res.time), 0), rtol=0, atol=1e-12)
+    # Midpoint rule: angular momentum exact (measured 3e-15 kg·m²/s; the trapezoidal
+    # rule gives 6e-11 here).
+    assert np.abs(res.angular_momentum).max() < 1e-13
+
+
+def test_muscle_work_goes_into_kinetic_and_strain_energy():
+    res = floating_wave_run("trapezoidal")
+    e = res.energy
+    assert e["active_work"][-1] > 0
+    assert e["external_work"][-1] == 0.0
+    # Measured remainder 2.7e-6 of the muscle work.
+    assert abs(e["active_work"][-1] - (e["kinetic"][-1] + e["strain"][-1] - e["strain"][0])) < 1e-4 * e["active_work"][-1]
+
+
+def test_bad_actuation_inputs_name_the_problem():
+    with pytest.raises(ValueError, match="moment"):
+        es.ActiveMoment("strong")
+    with pytest.raises(ValueError, match="period"):
+        es.programs.TravellingWave(amplitude=1.0, period=-1.0, wavelength=0.1)
+    with pytest.raises(ValueError, match="wavelength"):
+        es.programs.TravellingWave(amplitude=1.0, period=1.0, wavelength=0.0)
+
+    def broken(t):
+        raise RuntimeError("sensor offline")
+
+    with pytest.raises(ValueError, match="sensor offline"):
+        run([es.EndTorque("head", broken)])
+    with pytest.raises(ValueError, match="nan"):
+        run([es.EndTorque("head", lambda t: float("nan"))])
+    with pytest.raises(ValueError, match="one number per station"):
+        run([es.ActiveMoment(lambda z, t: [1.0, 2.0])])
