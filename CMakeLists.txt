@@ -40,6 +40,9 @@ if(ELASTOSLIDE_PYTHON)
   pybind11_add_module(_core ${BINDING_SOURCES})
   target_link_libraries(_core PRIVATE elastoslide_core)
   install(TARGETS _core DESTINATION elastoslide)
+  # The example configurations ship inside the package: `elastoslide reproduce` runs them.
+  file(GLOB PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.toml)
+  install(FILES ${PRESETS} DESTINATION elastoslide/presets)
 endif()
 
 if(ELASTOSLIDE_TESTS)

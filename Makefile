@@ -28,7 +28,7 @@ test: install
 	$(PY) -m pytest -q
 
 demo: install
-	$(PY) examples/static_rollup.py --out out
+	$(VENV)/bin/elastoslide reproduce --out out
 
 bench: install
 	$(BUILD)/elastoslide_bench --out bench/results.json

@@ -1,0 +1,137 @@
+"""Command line: ``elastoslide run CONFIG --out DIR``, ``elastoslide reproduce --out DIR``,
+``elastoslide plot DIR``.
+
+A run directory holds ``config.toml`` (the configuration run), ``results.h5`` (written
+output by output during the run), the figures (PNG), ``top_view.gif``, ``vtk/``
+(ParaView series) and ``summary.json`` (what the run did, in numbers).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ._core import SolverError
+from .config import ConfigError, load_config
+from .results import Results
+
+PRESETS = Path(__file__).parent / "presets"
+# The paper's Program I and Program II under both readings of "M1 = M2" (equal moment
+# vectors: the preset; equal bending moments: the sign study).
+REPRODUCE = ("paper_program_I", "paper_program_II", "paper_program_II_bending")
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="elastoslide", description=__doc__.split("\n\n")[0])
+    commands = parser.add_subparsers(dest="command", required=True)
+    run = commands.add_parser("run", help="run a TOML configuration")
+    run.add_argument("config", type=Path, help="configuration file (see examples/*.toml)")
+    run.add_argument("--out", type=Path, required=True, help="run directory (created)")
+    run.add_argument("--quiet", action="store_true", help="no progress bar")
+    reproduce = commands.add_parser("reproduce", help="the paper's Programs I and II and the M1 = M2 sign study")
+    reproduce.add_argument("--out", type=Path, required=True, help="directory of the run directories (created)")
+    reproduce.add_argument("--quiet", action="store_true", help="no progress bar")
+    plot = commands.add_parser("plot", help="redraw the figures of a run directory")
+    plot.add_argument("directory", type=Path)
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "run":
+            run_case(args.config, args.out, progress=not args.quiet)
+        elif args.command == "reproduce":
+            reproduce_paper(args.out, progress=not args.quiet)
+        else:
+            plot_case(args.directory)
+    except (ConfigError, ValueError, OSError) as error:
+        print(f"elastoslide: error: {error}", file=sys.stderr)
+        return 2
+    except SolverError as error:
+        print(f"elastoslide: the solver failed: {error} (results up to t = {error.time:g} s are kept)",
+              file=sys.stderr)
+        return 1
+    return 0
+
+
+def run_case(config_path, out, progress: bool = True) -> Results:
+    """Run one configuration into the directory `out`: results, figures, GIF, VTK, summary.
+
+    On a solver failure the results computed so far stay in ``results.h5`` and their
+    figures are drawn before the SolverError propagates."""
+    config = load_config(config_path)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(config_path, out / "config.toml")
+    print(f"elastoslide: {config.title or config_path} -> {out}", file=sys.stderr)
+    start = time.perf_counter()
+    failure = None
+    try:
+        results = config.simulation_object().run(**config.run, progress=progress, out=out / "results.h5")
+    except SolverError as error:
+        failure, results = error, error.results
+    wall = time.perf_counter() - start
+    draw(config, results, out)
+    if config.output["vtk"]:
+        results.to_vtk(out / "vtk", config.body, config.material, config.simulation["element"])
+    write_summary(config, results, out, wall)
+    if failure is not None:
+        raise failure
+    return results
+
+
+def plot_case(directory) -> None:
+    """Redraw the figures and the GIF of a run directory from its files."""
+    directory = Path(directory)
+    config = load_config(directory / "config.toml")
+    draw(config, Results.load(directory / "results.h5"), directory)
+
+
+def draw(config, results, out: Path) -> None:
+    from .animation import animate_top_view
+    from .plots import save_figures
+
+    if len(results.time) < 2:
+        return  # nothing happened yet: no figures to draw
+    times = config.output["snapshot_times"]
+    if times is not None:
+        times = [t for t in times if results.time[0] <= t <= results.time[-1]] or None
+    save_figures(results, out, programs=config.programs() or None, snapshot_times=times,
+                 magnify=config.output["magnify"])
+    if config.output["gif"] and len(results.contact_nodes):
+        animate_top_view(results, out / "top_view.gif", magnify=config.output["magnify"])
+
+
+def write_summary(config, results, out: Path, wall: float) -> dict:
+    moved = results.com[-1] - results.com[0]
+    summary = {
+        "title": config.title,
+        "t_end": float(results.time[-1]),
+        "interrupted": bool(results.interrupted),
+        "wall_seconds": round(wall, 3),
+        "steps": int(len(results.step_dt)),
+        "newton_iterations": int(np.sum(results.newton_iterations)),
+        "com_displacement_m": {"x": float(moved[0]), "z": float(moved[2])},
+        "max_com_excursion_m": float(np.max(np.linalg.norm((results.com - results.com[0])[:, [0, 2]], axis=1))),
+        "energy_J": {key: float(values[-1]) for key, values in results.energy.items()},
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    return summary
+
+
+def reproduce_paper(out, progress: bool = True) -> dict:
+    """Programs I and II of the paper and the sign study, each in its own directory, plus
+    ``sign_study.png`` comparing the two readings of M1 = M2."""
+    from .plots import plot_shapes, save_figure
+
+    out = Path(out)
+    runs = {name: run_case(PRESETS / f"{name}.toml", out / name, progress) for name in REPRODUCE}
+    study = {"equal moment vectors (preset)": runs["paper_program_II"],
+             "equal bending moments (M2 = -M1)": runs["paper_program_II_bending"]}
+    times = load_config(PRESETS / "paper_program_II.toml").output["snapshot_times"]
+    save_figure(plot_shapes(study, times[:4], title="Program II: the two readings of M1 = M2"),
+                out / "sign_study.png")
+    return runs

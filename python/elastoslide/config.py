@@ -1,0 +1,270 @@
+"""Run configurations in TOML: parsed, validated (errors name the key), turned into
+the model objects.
+
+Layout (see ``examples/*.toml``)::
+
+    title = "..."                 # optional
+    [body]      length, width, height, divisions = [nz, nx, ny]
+    [material]  model = "st_venant_kirchhoff" | "neo_hookean", young, poisson, density
+    [floor]     mu, epsilon, normal_pressure      # omit the table for a floating body
+    [run]       t_end, dt, output_interval, integrator, alpha, gravity, element
+    [output]    snapshot_times, magnify, vtk, gif
+    [[loads]]   type = "end_torque" | "section_torque" | "nodal_force" | "active_moment",
+                label, and the load's own keys
+
+A program is a number (constant) or a table with ``type`` = "constant", "piecewise_linear",
+"trapezoid", "pulse_train", "sine", "sum" or "scaled"; an active moment's ``moment`` may
+also be a table of ``type = "travelling_wave"``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from numbers import Real
+from pathlib import Path
+
+from . import programs as pg
+from ._core import NeoHookean, StVenantKirchhoff
+from .floor import RoughPlane
+from .loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
+from .mesh import Beam
+from .simulation import Simulation
+
+try:
+    import tomllib
+except ModuleNotFoundError:  # Python < 3.11
+    import tomli as tomllib
+
+
+class ConfigError(ValueError):
+    """A configuration that cannot be run; the message names the key."""
+
+
+NUMBER, TEXT, FLAG, TABLE, ANY = "a number", "a string", "true or false", "a table", "a value"
+
+# Per table: key -> (kind, default); REQUIRED marks keys without a default.
+REQUIRED = object()
+SCHEMA = {
+    "": {"title": (TEXT, ""), "body": (TABLE, REQUIRED), "material": (TABLE, REQUIRED), "floor": (TABLE, None),
+         "run": (TABLE, REQUIRED), "output": (TABLE, {}), "loads": ("a list of tables", [])},
+    "body": {"length": (NUMBER, REQUIRED), "width": (NUMBER, REQUIRED), "height": (NUMBER, REQUIRED),
+             "divisions": ("a list of three integers", REQUIRED)},
+    "material": {"model": (TEXT, "st_venant_kirchhoff"), "young": (NUMBER, REQUIRED),
+                 "poisson": (NUMBER, REQUIRED), "density": (NUMBER, REQUIRED)},
+    "floor": {"mu": (NUMBER, 1.0), "epsilon": (NUMBER, 1e-4), "normal_pressure": (TEXT, "weight")},
+    "run": {"t_end": (NUMBER, REQUIRED), "dt": (NUMBER, None), "output_interval": (NUMBER, None),
+            "integrator": (TEXT, "trapezoidal"), "alpha": (NUMBER, -0.1), "gravity": (NUMBER, 9.81),
+            "element": (TEXT, "stabilized")},
+    "output": {"snapshot_times": ("a list of numbers", None), "magnify": (NUMBER, 1.0), "vtk": (FLAG, True),
+               "gif": (FLAG, True)},
+}
+LOADS = {
+    "end_torque": {"end": (TEXT, REQUIRED), "moment": (ANY, REQUIRED), "follower": (FLAG, True)},
+    "section_torque": {"z": (NUMBER, REQUIRED), "moment": (ANY, REQUIRED), "follower": (FLAG, True)},
+    "nodal_force": {"nodes": (TEXT, REQUIRED), "force": ("a list of three numbers", REQUIRED),
+                    "factor": (ANY, 1.0)},
+    "active_moment": {"moment": (ANY, REQUIRED)},
+}
+PROGRAMS = {
+    "constant": {"value": (NUMBER, REQUIRED)},
+    "piecewise_linear": {"times": ("a list of numbers", REQUIRED), "values": ("a list of numbers", REQUIRED)},
+    "trapezoid": {"rise": (NUMBER, REQUIRED), "hold": (NUMBER, REQUIRED), "fall": (NUMBER, REQUIRED),
+                  "start": (NUMBER, 0.0), "amplitude": (NUMBER, 1.0)},
+    "pulse_train": {"pulse": (ANY, REQUIRED), "period": (NUMBER, REQUIRED), "count": (NUMBER, 0)},
+    "sine": {"amplitude": (NUMBER, REQUIRED), "period": (NUMBER, REQUIRED), "phase": (NUMBER, 0.0)},
+    "sum": {"terms": ("a list of programs", REQUIRED)},
+    "scaled": {"program": (ANY, REQUIRED), "factor": (NUMBER, 1.0), "shift": (NUMBER, 0.0)},
+}
+WAVE = {"amplitude": (NUMBER, REQUIRED), "period": (NUMBER, REQUIRED), "wavelength": (NUMBER, REQUIRED),
+        "phase": (NUMBER, 0.0), "envelope": (ANY, 1.0)}
+MATERIALS = {"st_venant_kirchhoff": StVenantKirchhoff, "neo_hookean": NeoHookean}
+
+
+@dataclass
+class Config:
+    """A validated configuration: the model objects and the run and output options."""
+
+    title: str
+    body: Beam
+    material: object
+    floor: RoughPlane | None
+    loads: list
+    labels: list[str]
+    simulation: dict
+    run: dict
+    output: dict
+    source: dict = field(repr=False, default_factory=dict)
+
+    def simulation_object(self) -> Simulation:
+        return Simulation(self.body, self.material, self.floor, self.loads, **self.simulation)
+
+    def programs(self) -> dict:
+        """Label -> time program of each load driven by one (for the program figure)."""
+        out = {}
+        for label, load in zip(self.labels, self.loads):
+            program = getattr(load, "program", None)
+            if program is not None:
+                out[label] = program
+        return out
+
+
+def load_config(path) -> Config:
+    """Read and validate a TOML configuration file (ConfigError naming the problem)."""
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"{path}: no such configuration file")
+    try:
+        data = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as error:
+        raise ConfigError(f"{path}: not valid TOML: {error}") from None
+    return parse_config(data, str(path))
+
+
+def parse_config(data: dict, source: str = "config") -> Config:
+    """Validate a configuration dictionary (the parsed TOML) and build its objects."""
+    top = checked(data, SCHEMA[""], source)
+    body = checked(top["body"], SCHEMA["body"], f"{source}: body")
+    material = checked(top["material"], SCHEMA["material"], f"{source}: material")
+    run = checked(top["run"], SCHEMA["run"], f"{source}: run")
+    output = checked(top["output"], SCHEMA["output"], f"{source}: output")
+    where = f"{source}: "
+    divisions = body["divisions"]
+    if not (isinstance(divisions, list) and len(divisions) == 3 and all(type(d) is int for d in divisions)):
+        raise ConfigError(f"{where}body.divisions must be a list of three integers, got {divisions!r}")
+    law = MATERIALS.get(material["model"])
+    if law is None:
+        raise ConfigError(f"{where}material.model must be one of {sorted(MATERIALS)}, got {material['model']!r}")
+    floor = None
+    if top["floor"] is not None:
+        f = checked(top["floor"], SCHEMA["floor"], f"{source}: floor")
+        floor = guarded(lambda: RoughPlane(**f), f"{where}floor")
+    if not isinstance(top["loads"], list):
+        raise ConfigError(f"{where}loads must be a list of tables ([[loads]]), got {top['loads']!r}")
+    loads, labels = [], []
+    for k, entry in enumerate(top["loads"]):
+        load, label = make_load(entry, f"{where}loads[{k}]")
+        loads.append(load)
+        labels.append(label)
+    return Config(
+        title=top["title"],
+        body=guarded(lambda: Beam(body["length"], body["width"], body["height"], tuple(divisions)), f"{where}body"),
+        material=guarded(lambda: law(young=material["young"], poisson=material["poisson"],
+                                     density=material["density"]), f"{where}material"),
+        floor=floor, loads=loads, labels=labels,
+        simulation={key: run[key] for key in ("gravity", "element", "integrator", "alpha")},
+        run={key: run[key] for key in ("t_end", "dt", "output_interval")},
+        output=output, source=data)
+
+
+def checked(table, schema: dict, where: str) -> dict:
+    """`table` with defaults filled in; ConfigError for unknown, missing or mistyped keys."""
+    if not isinstance(table, dict):
+        raise ConfigError(f"{where} must be a table, got {table!r}")
+    unknown = sorted(set(table) - set(schema))
+    if unknown:
+        raise ConfigError(f"{where}: unknown key {unknown[0]!r} (known: {', '.join(sorted(schema))})")
+    out = {}
+    for key, (kind, default) in schema.items():
+        if key not in table:
+            if default is REQUIRED:
+                raise ConfigError(f"{where}: missing key {key!r} ({kind})")
+            out[key] = default
+            continue
+        value = table[key]
+        if not matches(value, kind):
+            raise ConfigError(f"{where}: {key} must be {kind}, got {value!r}")
+        out[key] = value
+    return out
+
+
+def matches(value, kind: str) -> bool:
+    if kind == NUMBER:
+        return isinstance(value, Real) and not isinstance(value, bool) and math.isfinite(value)
+    if kind == TEXT:
+        return isinstance(value, str)
+    if kind == FLAG:
+        return isinstance(value, bool)
+    if kind == TABLE:
+        return isinstance(value, dict)
+    if kind == "a list of numbers":
+        return isinstance(value, list) and all(matches(v, NUMBER) for v in value)
+    return True  # lists of tables, programs: checked where they are built
+
+
+def guarded(make, where: str):
+    """make(), with a core ValueError reported under the key `where`."""
+    try:
+        return make()
+    except ConfigError:
+        raise
+    except ValueError as error:
+        raise ConfigError(f"{where}: {error}") from None
+
+
+def make_load(entry, where: str):
+    if not isinstance(entry, dict) or "type" not in entry:
+        raise ConfigError(f"{where} must be a table with a 'type' ({', '.join(LOADS)})")
+    kind = entry["type"]
+    if kind not in LOADS:
+        raise ConfigError(f"{where}.type must be one of {', '.join(LOADS)}, got {kind!r}")
+    rest = {k: v for k, v in entry.items() if k not in ("type", "label")}
+    label = entry.get("label", f"{kind} {where.rsplit('[', 1)[-1].rstrip(']')}")
+    if not isinstance(label, str):
+        raise ConfigError(f"{where}.label must be a string, got {label!r}")
+    p = checked(rest, LOADS[kind], where)
+    if kind == "end_torque":
+        load = guarded(lambda: EndTorque(p["end"], make_program(p["moment"], f"{where}.moment"), p["follower"]), where)
+    elif kind == "section_torque":
+        load = guarded(lambda: SectionTorque(p["z"], make_program(p["moment"], f"{where}.moment"), p["follower"]),
+                       where)
+    elif kind == "nodal_force":
+        load = guarded(lambda: NodalForce(p["nodes"], p["force"], make_program(p["factor"], f"{where}.factor")),
+                       where)
+    else:
+        load = guarded(lambda: ActiveMoment(make_field(p["moment"], f"{where}.moment")), where)
+    return load, label
+
+
+def make_program(spec, where: str):
+    """A time program from a number or a program table."""
+    if matches(spec, NUMBER):
+        return pg.as_program(float(spec), where)
+    if not isinstance(spec, dict) or "type" not in spec:
+        raise ConfigError(f"{where} must be a number or a program table with a 'type' ({', '.join(PROGRAMS)})")
+    kind = spec["type"]
+    if kind not in PROGRAMS:
+        raise ConfigError(f"{where}.type must be one of {', '.join(PROGRAMS)}, got {kind!r}")
+    p = checked({k: v for k, v in spec.items() if k != "type"}, PROGRAMS[kind], where)
+    build = {
+        "constant": lambda: pg.as_program(float(p["value"]), where),
+        "piecewise_linear": lambda: pg.PiecewiseLinear(p["times"], p["values"]),
+        "trapezoid": lambda: pg.Trapezoid(p["rise"], p["hold"], p["fall"], p["start"], p["amplitude"]),
+        "pulse_train": lambda: pg.PulseTrain(make_program(p["pulse"], f"{where}.pulse"), p["period"],
+                                             whole(p["count"], f"{where}.count")),
+        "sine": lambda: pg.Sine(p["amplitude"], p["period"], p["phase"]),
+        "sum": lambda: pg.Sum(*[make_program(t, f"{where}.terms[{i}]") for i, t in enumerate(terms(p, where))]),
+        "scaled": lambda: pg.Scaled(make_program(p["program"], f"{where}.program"), p["factor"], p["shift"]),
+    }[kind]
+    return guarded(build, where)
+
+
+def make_field(spec, where: str):
+    """An active moment field: a program (uniform along the body) or a travelling wave."""
+    if isinstance(spec, dict) and spec.get("type") == "travelling_wave":
+        p = checked({k: v for k, v in spec.items() if k != "type"}, WAVE, where)
+        return guarded(lambda: pg.TravellingWave(p["amplitude"], p["period"], p["wavelength"], p["phase"],
+                                                 make_program(p["envelope"], f"{where}.envelope")), where)
+    return make_program(spec, where)
+
+
+def whole(value, where: str) -> int:
+    if float(value) != int(value):
+        raise ConfigError(f"{where} must be a whole number, got {value!r}")
+    return int(value)
+
+
+def terms(p: dict, where: str) -> list:
+    if not isinstance(p["terms"], list) or not p["terms"]:
+        raise ConfigError(f"{where}.terms must be a non-empty list of programs")
+    return p["terms"]
