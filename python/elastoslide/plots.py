@@ -19,6 +19,7 @@ DPI = 150
 PROGRAM_SAMPLES = 2001
 SNAPSHOT_COUNT = 6
 PROFILE_COUNT = 4
+LINE_STYLES = ("-", "--", ":", "-.")
 # Legend of the energy terms; a term not listed is named after its key.
 ENERGY_LABELS = {"external_work": "external work", "active_work": "active work",
                  "friction_dissipation": "friction dissipation", "numerical": "numerical remainder"}
@@ -121,7 +122,8 @@ def plot_programs(programs, t_end: float, title: str = "Torque programs") -> Fig
     figure = new_figure((7, 3.5))
     ax = figure.add_subplot()
     for label, program in programs.items():
-        ax.plot(t, [float(program(s)) for s in t], label=label)
+        # Dash the later lines: equal programs (M1 = M2) would hide each other.
+        ax.plot(t, [float(program(s)) for s in t], label=label, linestyle=LINE_STYLES[len(ax.lines) % 4])
     ax.axhline(0.0, color="0.7", linewidth=0.8, zorder=0)
     ax.set_xlim(0.0, t_end)
     ax.set(xlabel="t [s]", ylabel="torque $M$ [N·m]", title=title)
@@ -292,7 +294,8 @@ def plot_sliding_velocity(results, profile_times=None,
     space_time, profiles = figure.subplots(1, 2, sharey=True, width_ratios=(3, 2))
     mesh = space_time.pcolormesh(results.time, levels, speed.T, shading="nearest", cmap="viridis",
                                  vmin=0.0)
-    figure.colorbar(mesh, ax=space_time, label="sliding speed $|v_T|$ [m/s]")
+    # Below the map: to its right the bar's label would read as the profiles' axis label.
+    figure.colorbar(mesh, ax=space_time, location="bottom", label="sliding speed $|v_T|$ [m/s]")
     space_time.set(xlabel="t [s]", ylabel="reference $Z$ [m] (tail 0, head $l$)", title="Space-time map")
     for colour, k in zip(_sequence_colours(len(indices)), indices):
         profiles.plot(speed[k], levels, color=colour, label=time_label(results.time[k]))
@@ -412,7 +415,7 @@ def save_figures(results, directory, programs=None, snapshot_times=None, magnify
         "shapes": floor and (lambda: plot_shapes({"centreline": results}, snapshot_times)),
         "com": lambda: plot_com(results),
         "trajectory": lambda: plot_trajectory(results),
-        "sliding_velocity": floor and (lambda: plot_sliding_velocity(results)),
+        "sliding_velocity": floor and (lambda: plot_sliding_velocity(results, snapshot_times[:PROFILE_COUNT])),
         "energies": lambda: plot_energies(results),
     }
     # One figure at a time: each is built, written and dropped (no pyplot registry

@@ -164,7 +164,7 @@ def test_sliding_speed_map_averages_each_section():
     space_time, profiles = figure.axes[:2]
     mesh = space_time.collections[0]
     assert_labelled(figure, skip=(mesh.colorbar.ax,))
-    assert "m/s" in mesh.colorbar.ax.get_ylabel()
+    assert "m/s" in mesh.colorbar.ax.get_xlabel()  # a horizontal bar under the map
     np.testing.assert_allclose(np.asarray(mesh.get_array()).reshape(3, 3), SECTION_SPEEDS, rtol=1e-14)
     np.testing.assert_allclose(profiles.lines[0].get_xdata(), SECTION_SPEEDS[:, 1], rtol=1e-14)
     np.testing.assert_allclose(profiles.lines[0].get_ydata(), [0.0, LENGTH / 2, LENGTH])
