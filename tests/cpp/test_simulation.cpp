@@ -309,14 +309,43 @@ TEST(PaperLikeRun, ConvergesInTimeStep) {
   EXPECT_LT(d1, 0.1 * travel);
 }
 
-TEST(PaperLikeRun, ConvergesInMesh) {
-  const IntegratorParameters damped = hht(-0.3);
-  const PaperRun coarse = paper_run(20, 2e-3, 1e-4, damped), mid = paper_run(40, 2e-3, 1e-4, damped),
-                 fine = paper_run(80, 2e-3, 1e-4, damped);
-  const Scalar d1 = com_shift(coarse, mid), d2 = com_shift(mid, fine);
-  std::cout << "[convergence mesh 20,40,80 x2x2, HHT -0.3] CoM travel " << (fine.end.com - fine.start.com).norm()
-            << " m, differences " << d1 << ", " << d2 << " m\n";
-  EXPECT_LT(d2, d1);
+// The sine-torque run turns the beam back and forth, and its CoM differences between
+// meshes are of the order of its travel (5.9e-5, 3.9e-5 m for 20, 40, 80 × 2 × 2). The
+// mesh study uses instead the sign-study case of Program II (examples/
+// paper_program_II_bending.toml): opposite end couples, one pulse (rise 0.02 s, hold
+// 0.1 s, decay 0.2 s, 0.6e-3 N·m) that ratchets the body sideways by a net lateral step
+// (measured with fixed steps of 2, 1, 0.5, 0.25 ms on 40×2×2: −2.882, −2.864, −2.796,
+// −2.781 µm).
+Scalar ratchet_step(Index nz) {
+  const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, nz, 2, 2);
+  DynamicLoads loads;
+  loads.gravity = g;
+  loads.couples = {SectionCouple(mesh, mesh.face_set("tail")), SectionCouple(mesh, mesh.face_set("head"))};
+  const auto pulse = [](Scalar amplitude) { return std::make_shared<Trapezoid>(0.02, 0.1, 0.2, 0.0, amplitude); };
+  loads.couple_programs = {pulse(6e-4), pulse(-6e-4)};
+  SimulationOptions options;
+  options.integrator = hht(-0.3);
+  options.dt = 2.5e-4;  // fixed steps: at Δt ≥ 0.5 ms the step changes by up to 2.4 % with Δt
+  options.growth = 1;
+  options.first_step = 1;
+  Simulation sim(mesh, StVenantKirchhoff(paper), ElementTechnology::stabilized,
+                 FloorSpec{RoughPlane(1.0, 1e-4, NormalPressure::weight)}, loads, options);
+  sim.initialize(nullptr, nullptr);
+  const Vec3 start = sim.snapshot().com;
+  sim.advance(0.4);  // the pulse is over at 0.32 s; the body then sticks
+  const Vec3 moved = sim.snapshot().com - start;
+  EXPECT_LT(std::abs(moved[2]), 1e-12);  // mirror symmetry about Z = l/2
+  return moved[0];
+}
+
+TEST(PaperLikeRun, NetStepConvergesInMesh) {
+  const Scalar coarse = ratchet_step(10), mid = ratchet_step(20), fine = ratchet_step(40);
+  const Scalar d1 = std::abs(mid - coarse), d2 = std::abs(fine - mid);
+  std::cout << "[convergence mesh 10,20,40 x2x2, Program II ratchet] net lateral step " << coarse << ", " << mid << ", "
+            << fine << " m; differences " << d1 << ", " << d2 << " m, observed order " << std::log2(d1 / d2) << "\n";
+  EXPECT_GT(std::abs(fine), 1e-6);
+  EXPECT_LT(d2, 0.5 * d1);
+  EXPECT_LT(d2, 1e-2 * std::abs(fine));
 }
 
 TEST(PaperLikeRun, ConvergesInRegularization) {

@@ -25,3 +25,16 @@ def test_readme_dynamics_example_runs():
     res = namespace["res"]
     assert res.time[-1] == 0.2 and res.positions.shape[0] == res.time.shape[0] == 21
     assert abs(res.energy["numerical"][-1]) < 1e-2 * res.energy["external_work"][-1]
+
+
+def test_readme_actuation_example_runs():
+    blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
+    assert len(blocks) >= 3, "README has no actuation example"
+    namespace = {}
+    exec(compile(blocks[2], "README.md", "exec"), namespace)
+    res = namespace["res"]
+    # No external torque: only gravity works, a little, as the bending body settles.
+    assert res.energy["active_work"][-1] > 0
+    assert abs(res.energy["external_work"][-1]) < 1e-3 * res.energy["active_work"][-1]
+    assert namespace["squeeze"](0.1) == 1.2e-3
+    assert namespace["turn"].loads[0].program(0.025) == 0.6e-3  # the callable, sampled by the core
