@@ -4,7 +4,10 @@ summary), `plot` redraws it, bad configurations name the key; and the physics of
 paper's Program II under both readings of M1 = M2."""
 
 import json
+import subprocess
+import sys
 import tomllib
+from pathlib import Path
 
 import meshio
 import numpy as np
@@ -151,3 +154,16 @@ def test_program_II_with_equal_bending_moments_crawls_sideways():
     k = int(np.argmax(np.abs(w).max(axis=1)))
     assert np.sum(np.diff(np.sign(w[k, 1:-1])) != 0) == 0
     print(f"net lateral displacement over one period: {moved[0]:.3e} m, peak |w| {np.abs(w[k]).max():.3e} m")
+
+
+def test_console_script_runs_a_configuration(tmp_path):
+    script = Path(sys.executable).with_name("elastoslide")
+    config = tmp_path / "small.toml"
+    config.write_text(SMALL.replace("t_end = 0.05", "t_end = 0.02"))
+    done = subprocess.run([str(script), "run", str(config), "--out", str(tmp_path / "out"), "--quiet"],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert es.Results.load(tmp_path / "out" / "results.h5").time[-1] == pytest.approx(0.02)
+    bad = subprocess.run([str(script), "run", str(tmp_path / "nothing.toml"), "--out", str(tmp_path / "o")],
+                         capture_output=True, text=True, timeout=60)
+    assert bad.returncode == 2 and "no such configuration file" in bad.stderr and "Traceback" not in bad.stderr
