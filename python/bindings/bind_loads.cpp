@@ -17,14 +17,26 @@ namespace {
   throw InputError(std::string(what) + " raised at t = " + std::to_string(t) + ": " + e.what());
 }
 
-/// f(t) from a Python callable returning a number.
-class CallableProgram final : public TimeProgram {
+/// A Python callable held by a core object: released with the GIL, whichever thread
+/// drops the last reference.
+class PythonCallable {
 public:
-  explicit CallableProgram(py::function f) : f_(std::move(f)) {}
-  ~CallableProgram() override {
+  explicit PythonCallable(py::function f) : f_(std::move(f)) {}
+  ~PythonCallable() {
     py::gil_scoped_acquire gil;
     f_ = py::function();
   }
+  PythonCallable(const PythonCallable&) = delete;
+  PythonCallable& operator=(const PythonCallable&) = delete;
+
+protected:
+  py::function f_;
+};
+
+/// f(t) from a Python callable returning a number.
+class CallableProgram final : public TimeProgram, PythonCallable {
+public:
+  using PythonCallable::PythonCallable;
   Scalar value(Scalar t) const override {
     py::gil_scoped_acquire gil;
     Scalar v;
@@ -38,19 +50,12 @@ public:
     if (!std::isfinite(v)) throw InputError("the program callable returned " + std::to_string(v) + " at t = " + std::to_string(t));
     return v;
   }
-
-private:
-  py::function f_;
 };
 
 /// M_a(Z, t) from a Python callable f(z, t) taking the stations as an array.
-class CallableField final : public MomentField {
+class CallableField final : public MomentField, PythonCallable {
 public:
-  explicit CallableField(py::function f) : f_(std::move(f)) {}
-  ~CallableField() override {
-    py::gil_scoped_acquire gil;
-    f_ = py::function();
-  }
+  using PythonCallable::PythonCallable;
   void sample(Scalar t, const std::vector<Scalar>& z, std::vector<Scalar>& out) const override {
     py::gil_scoped_acquire gil;
     try {
@@ -64,9 +69,6 @@ public:
       rethrow_callable_error("the moment field callable", t, e);
     }
   }
-
-private:
-  py::function f_;
 };
 
 }  // namespace

@@ -7,31 +7,31 @@ from pathlib import Path
 README = Path(__file__).resolve().parents[2] / "README.md"
 
 
-def test_readme_example_runs():
+def run_block(index: int) -> dict:
+    """Execute the README's python block number `index`; its namespace."""
     blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
-    assert blocks, "README has no python example"
+    assert len(blocks) > index, f"README has no python block {index}"
     namespace = {}
-    exec(compile(blocks[0], "README.md", "exec"), namespace)
+    exec(compile(blocks[index], "README.md", "exec"), namespace)
+    return namespace
+
+
+def test_readme_example_runs():
+    namespace = run_block(0)
     static = namespace["static"]
     assert abs(static.end_angles[-1, 0] - 2 * math.pi) < 0.01 * 2 * math.pi
     assert abs(static.reaction_moment[-1, 1] + namespace["moment"]) < 1e-6 * namespace["moment"]
 
 
 def test_readme_dynamics_example_runs():
-    blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
-    assert len(blocks) >= 2, "README has no dynamics example"
-    namespace = {}
-    exec(compile(blocks[1], "README.md", "exec"), namespace)
+    namespace = run_block(1)
     res = namespace["res"]
     assert res.time[-1] == 0.2 and res.positions.shape[0] == res.time.shape[0] == 21
     assert abs(res.energy["numerical"][-1]) < 1e-2 * res.energy["external_work"][-1]
 
 
 def test_readme_actuation_example_runs():
-    blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
-    assert len(blocks) >= 3, "README has no actuation example"
-    namespace = {}
-    exec(compile(blocks[2], "README.md", "exec"), namespace)
+    namespace = run_block(2)
     res = namespace["res"]
     # No external torque: only gravity works, a little, as the bending body settles.
     assert res.energy["active_work"][-1] > 0
