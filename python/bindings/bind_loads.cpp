@@ -136,6 +136,14 @@ void define_loads(py::module_& m) {
       .def(py::init([](const HexMesh& mesh, std::shared_ptr<MomentField> field) { return ActiveMoment(mesh, field); }),
            py::arg("mesh"), py::arg("field"))
       .def_property_readonly("stations", &ActiveMoment::stations, "Z of the sampling stations [m]")
+      .def(
+          "sample",
+          [](const ActiveMoment& a, Scalar t) {
+            std::vector<Scalar> moments;
+            a.sample(to_finite(t, "t"), moments);
+            return moments;
+          },
+          py::arg("t"), "M_a at the stations at time t [N·m].")
       .def_property_readonly("centroid", &ActiveMoment::centroid, "X̄ [m]")
       .def_property_readonly("second_moment", &ActiveMoment::second_moment, "I [m⁴]");
 }

@@ -1,4 +1,5 @@
-// Bindings of cpp/elastoslide/model and loads: the Model, its loads and section couples.
+// Bindings of cpp/elastoslide/model and loads/section_couple: the Model, its load state
+// and section couples.
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -48,17 +49,20 @@ void define_model(py::module_& m) {
            }),
            py::arg("couple_moments") = std::vector<Scalar>{}, py::arg("body_acceleration") = Vec3::Zero().eval())
       .def_readwrite("couple_moments", &LoadState::couple_moments)
+      .def_readwrite("active_moments", &LoadState::active_moments, "M_a at the stations of each active moment [N·m]")
       .def_readwrite("body_acceleration", &LoadState::body_acceleration);
 
   py::class_<Model>(m, "Model", "Mesh, material, element technology, constraints and couples.")
       .def(py::init([](const HexMesh& mesh, const py::handle& material, const std::string& element,
-                       const std::vector<std::pair<Index, int>>& constrained, std::vector<SectionCouple> couples) {
+                       const std::vector<std::pair<Index, int>>& constrained, std::vector<SectionCouple> couples,
+                       std::vector<ActiveMoment> active_moments) {
              return Model(mesh, to_material(material), parse_element_technology(element), constrained,
-                          std::move(couples));
+                          std::move(couples), {}, std::move(active_moments));
            }),
            py::arg("mesh"), py::arg("material"), py::arg("element") = "stabilized",
            py::arg("constrained") = std::vector<std::pair<Index, int>>{},
-           py::arg("couples") = std::vector<SectionCouple>{})
+           py::arg("couples") = std::vector<SectionCouple>{},
+           py::arg("active_moments") = std::vector<ActiveMoment>{})
       .def_property_readonly("num_free_dofs", [](const Model& model) { return model.dofs().num_free(); })
       .def_property_readonly("total_mass", &Model::total_mass, "[kg]")
       .def_property_readonly("nodal_masses", &Model::nodal_masses, "row sums of the consistent mass [kg]")

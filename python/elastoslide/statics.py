@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _core
-from .loads import Torque
+from .loads import ActiveMoment, Torque
 from .mesh import HexMesh
 
 
@@ -67,8 +67,9 @@ def solve_static(body: HexMesh, material, loads=(), clamp="tail", steps: int = 2
     ----------
     body : HexMesh or Beam
     material : StVenantKirchhoff or NeoHookean
-    loads : sequence of EndTorque or SectionTorque
-        Constant magnitudes at λ = 1.
+    loads : sequence of EndTorque, SectionTorque or ActiveMoment
+        Constant magnitudes at λ = 1; an ActiveMoment contributes its field at t = 0,
+        scaled by λ.
     clamp : str, sequence of int, or None
         Node set (default ``"tail"``) or node ids whose displacement is held at zero.
     steps : int
@@ -102,15 +103,18 @@ def solve_static(body: HexMesh, material, loads=(), clamp="tail", steps: int = 2
         raise ValueError(f"material must be StVenantKirchhoff or NeoHookean, got {type(material).__name__}")
     loads = list(loads)
     for load in loads:
-        if not isinstance(load, Torque):
-            raise ValueError(f"solve_static takes EndTorque or SectionTorque loads, got {load!r}")
-    couples = [load._couple(body) for load in loads]
-    model = _core.Model(body._mesh, material, element, _constraints(body, clamp), couples)
+        if not isinstance(load, Torque + (ActiveMoment,)):
+            raise ValueError(f"solve_static takes EndTorque, SectionTorque or ActiveMoment loads, got {load!r}")
+    torques = [load for load in loads if isinstance(load, Torque)]
+    couples = [load._couple(body) for load in torques]
+    active = [load._active(body) for load in loads if isinstance(load, ActiveMoment)]
+    model = _core.Model(body._mesh, material, element, _constraints(body, clamp), couples, active)
     newton = _core.NewtonOptions()
     newton.residual_tolerance = float(tolerance)
     newton.max_iterations = int(max_iterations)
     options = _core.StaticOptions(int(steps), int(max_step_cuts), newton, linear_solver)
-    state = _core.LoadState([load.static_moment() for load in loads], np.array([0.0, -float(gravity), 0.0]))
+    state = _core.LoadState([load.static_moment() for load in torques], np.array([0.0, -float(gravity), 0.0]))
+    state.active_moments = [a.sample(0.0) for a in active]
     raw = _core.solve_static(model, state, options)
     result = _to_result(body, raw, len(couples))
     if not raw.completed:
@@ -130,7 +134,7 @@ def _to_result(body: HexMesh, raw, num_couples: int) -> StaticResult:
         reaction_force=np.array(raw.reaction_forces, dtype=float).reshape(-1, 3),
         reaction_moment=np.array(raw.reaction_moments, dtype=float).reshape(-1, 3),
         strain_energy=np.array(raw.strain_energies, dtype=float),
-        end_angles=np.array(raw.couple_angles, dtype=float).reshape(-1, num_couples),
+        end_angles=np.array(raw.couple_angles, dtype=float).reshape(len(raw.load_factors), num_couples),
         newton_iterations=np.array(raw.newton_iterations, dtype=int),
         completed=bool(raw.completed),
         failure=raw.failure,

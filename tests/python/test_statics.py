@@ -79,3 +79,20 @@ def test_failure_keeps_the_solved_steps():
     partial = info.value.result
     assert not partial.completed and partial.failure
     assert partial.load_factors.shape[0] == partial.positions.shape[0] < 4
+
+
+def test_muscle_moment_rolls_the_beam_like_an_end_couple():
+    # Uniform M_a = π E I / l on the clamped paper beam bends it by π/2, as a head couple
+    # M does (the C++ suite checks the elastica: 0.18 % of l); and M_a with an opposite
+    # head couple −M_a leaves it straight (their forces cancel, to round-off).
+    body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(20, 2, 2))
+    material = es.StVenantKirchhoff(young=1.7e8, poisson=0.48, density=1.7e3)
+    moment = math.pi * 1.7e8 * 0.005**4 / 12 / 0.1
+    muscle = es.solve_static(body, material, loads=[es.ActiveMoment(moment)], steps=5)
+    couple = es.solve_static(body, material, loads=[es.EndTorque("head", moment)], steps=5)
+    head = body.node_set("head")
+    tip_m, tip_c = muscle.positions[-1, head].mean(0), couple.positions[-1, head].mean(0)
+    assert np.linalg.norm(tip_m - tip_c) < 5e-3 * 0.1
+    balanced = es.solve_static(body, material, loads=[es.ActiveMoment(moment), es.EndTorque("head", -moment)],
+                               steps=1)
+    assert np.abs(balanced.displacements[-1]).max() < 1e-12 * 0.1
