@@ -412,7 +412,7 @@ def save_figures(results, directory, programs=None, snapshot_times=None, magnify
     figures = {
         "programs": programs is not None and (lambda: plot_programs(programs, results.time[-1])),
         "snapshots": floor and (lambda: plot_snapshots(results, snapshot_times, magnify)),
-        "shapes": floor and (lambda: plot_shapes({"centreline": results}, snapshot_times)),
+        "shapes": floor and (lambda: plot_shapes({"w(Z) at the snapshot instants": results}, snapshot_times)),
         "com": lambda: plot_com(results),
         "trajectory": lambda: plot_trajectory(results),
         "sliding_velocity": floor and (lambda: plot_sliding_velocity(results, snapshot_times[:PROFILE_COUNT])),
