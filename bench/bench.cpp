@@ -1,10 +1,10 @@
 // elastoslide_bench: timings of the element kernel, global assembly, CHOLMOD and whole
 // dynamic runs, printed as one JSON object on stdout (progress goes to stderr).
 //
-//   elastoslide_bench [--quick] [--out FILE]
+//   elastoslide_bench [--quick] [--out FILE] [--only SECTION[,SECTION...]]
 //
 // --quick: tiny sizes and short runs (the test suite's smoke run); --out: also write the
-// JSON to FILE. Plain std::chrono wall-clock timing. See bench/README.md.
+// JSON to FILE; --only: run only the named sections. Plain std::chrono wall-clock timing. See bench/README.md.
 #include <dlfcn.h>
 #include <omp.h>
 #include <sys/resource.h>
@@ -407,8 +407,9 @@ void assemble_and_factor(const Divisions& d, int max_threads, double budget, Ass
             << chol_out.factor_nonzeros << "\n";
 }
 
-void assembly_and_cholmod_sections(Json& json, bool quick, std::vector<AssemblyResult>& assembly,
-                                   std::vector<CholmodResult>& cholmod) {
+void assembly_and_cholmod_sections(Json& json, bool quick) {
+  std::vector<AssemblyResult> assembly;
+  std::vector<CholmodResult> cholmod;
   const std::vector<Divisions> meshes = quick ? std::vector<Divisions>{{10, 1, 1}, {20, 2, 2}}
                                               : std::vector<Divisions>{{40, 2, 2}, {80, 4, 4}, {160, 8, 8}, {320, 8, 8}};
   const double budget = quick ? 0.01 : 0.25;  // [s] of timed calls per measurement, at least
@@ -475,6 +476,7 @@ struct RunResult {
   std::size_t steps = 0;
   long long iterations = 0;
   double min_step = 0, max_step = 0;
+  RunTimings timings;
   Vec3 com_start = Vec3::Zero(), com_end = Vec3::Zero();
   std::vector<Vec3> com_samples;  // at k · sample_interval
   double max_excursion() const {
@@ -524,6 +526,7 @@ RunResult run_b1(const Divisions& d, double t_end, double dt) {
   sim.advance(t_end);
   out.run_seconds = seconds_since(run_start);
   out.com_end = sim.snapshot().com;
+  out.timings = sim.timings();
   out.steps = sim.steps().size();
   out.min_step = std::numeric_limits<double>::infinity();
   for (const StepRecord& s : sim.steps()) {
@@ -548,37 +551,24 @@ void write_run(Json& json, const RunResult& r) {
   json.field("com_start", r.com_start).field("com_final", r.com_end);
   json.field("com_travel", (r.com_end - r.com_start).norm());
   json.field("com_max_excursion", r.max_excursion());
-}
-
-/// Estimated split of a run's wall time from the assembly and cholmod sections' timings of
-/// the same mesh (if measured): each Newton iteration factors and solves once and
-/// evaluates residual + tangent at least once (the line search's trial), plus one
-/// evaluation per step; `threads` selects the assembly timing.
-void write_estimated_split(Json& json, const RunResult& r, int threads, const std::vector<AssemblyResult>& assembly,
-                           const std::vector<CholmodResult>& cholmod) {
-  for (std::size_t k = 0; k < assembly.size(); ++k) {
-    if (assembly[k].mesh.name() != r.mesh.name()) continue;
-    const auto t = std::find(assembly[k].threads.begin(), assembly[k].threads.end(), threads);
-    if (t == assembly[k].threads.end()) continue;
-    const double evaluations = double(r.iterations + r.steps);
-    const double a = evaluations * assembly[k].timings[t - assembly[k].threads.begin()].median,
-                 f = r.iterations * cholmod[k].factorize.median, s = r.iterations * cholmod[k].solve.median;
-    json.begin_object("estimated_split");
-    json.field("assembly_seconds", a).field("factorize_seconds", f).field("solve_seconds", s);
-    json.field("other_seconds", r.run_seconds - a - f - s);
-    json.end_object();
-  }
+  const RunTimings& t = r.timings;
+  json.begin_object("time_split");
+  json.field("assembly_seconds", t.assembly_seconds).field("factorization_seconds", t.factorization_seconds);
+  json.field("solve_seconds", t.solve_seconds).field("other_seconds", t.other_seconds());
+  json.field("advance_seconds", t.total_seconds);
+  json.field("residual_evaluations", t.residual_evaluations).field("tangent_evaluations", t.tangent_evaluations);
+  json.field("factorizations", t.factorizations).field("solves", t.solves);
+  json.field("evaluations_per_step", double(t.residual_evaluations + t.tangent_evaluations) / r.steps);
+  json.field("factorizations_per_step", double(t.factorizations) / r.steps);
+  json.end_object();
 }
 
 constexpr const char* split_note =
-    "A time split assembly / factorization / solve is not available from the core yet (the Simulation reports "
-    "only steps and Newton iterations). estimated_split (when this mesh is in the assembly section) multiplies "
-    "the assembly and cholmod sections' times for the clamped static tangent of the same mesh (about the same "
-    "size and pattern) by (iterations + steps) evaluations and by iterations factorizations and solves; "
-    "other_seconds is the remainder (line-search extra evaluations, friction, vector work, thread wake-ups).";
+    "time_split is Simulation::timings(): wall time inside advance() in Model::evaluate (assembly, with the "
+    "friction terms), in the numeric factorizations and in the solves; other_seconds is the remainder (Newmark "
+    "vector work, energies, step control). wall_seconds also counts the snapshots between advance() calls.";
 
-void dynamics_sections(Json& json, bool quick, int threads, const std::vector<AssemblyResult>& assembly,
-                       const std::vector<CholmodResult>& cholmod) {
+void b1_sections(Json& json, bool quick, int threads) {
   omp_set_num_threads(threads);
   const Divisions b1_mesh{40, 2, 2};
   const RunResult b1 = run_b1(b1_mesh, quick ? 0.05 : 2.0, 1e-3);
@@ -590,36 +580,36 @@ void dynamics_sections(Json& json, bool quick, int threads, const std::vector<As
   json.field("wall_includes", "advance() in 0.01 s chunks with a snapshot after each; setup (model, static "
                               "equilibrium under the weight) is setup_seconds");
   json.field("notes", split_note);
-  write_estimated_split(json, b1, threads, assembly, cholmod);
   json.end_object();
+  if (quick) return;
 
-  if (!quick) {
-    const RunResult fine = run_b1(b1_mesh, 2.0, 5e-4);
-    const double diff = (fine.com_end - b1.com_end).norm();
-    double history = 0;
-    for (std::size_t k = 0; k < std::min(fine.com_samples.size(), b1.com_samples.size()); ++k)
-      history = std::max(history, (fine.com_samples[k] - b1.com_samples[k]).norm());
-    json.begin_object("B1_dt_check");
-    json.field("what", "B1 with dt = 5e-4 s (growth as default), compared with B1 (dt = 1e-3 s)");
-    write_run(json, fine);
-    json.field("com_difference", diff);
-    json.field("relative_to_travel", diff / (b1.com_end - b1.com_start).norm());
-    json.field("max_history_difference", history);
-    json.field("history_relative_to_max_excursion", history / b1.max_excursion());
-    // The sine couples bend the beam back and forth: the net travel can be a small part of
-    // the excursion, so both measures are given.
-    json.field("dt_converged_1_percent_of_travel", diff <= 0.01 * (b1.com_end - b1.com_start).norm());
-    json.field("dt_converged_1_percent_of_excursion", history <= 0.01 * b1.max_excursion());
-    json.end_object();
+  const RunResult fine = run_b1(b1_mesh, 2.0, 5e-4);
+  const double diff = (fine.com_end - b1.com_end).norm();
+  double history = 0;
+  for (std::size_t k = 0; k < std::min(fine.com_samples.size(), b1.com_samples.size()); ++k)
+    history = std::max(history, (fine.com_samples[k] - b1.com_samples[k]).norm());
+  json.begin_object("B1_dt_check");
+  json.field("what", "B1 with dt = 5e-4 s (growth as default), compared with B1 (dt = 1e-3 s)");
+  write_run(json, fine);
+  json.field("com_difference", diff);
+  json.field("relative_to_travel", diff / (b1.com_end - b1.com_start).norm());
+  json.field("max_history_difference", history);
+  json.field("history_relative_to_max_excursion", history / b1.max_excursion());
+  // The sine couples bend the beam back and forth: the net travel can be a small part of
+  // the excursion, so both measures are given.
+  json.field("dt_converged_1_percent_of_travel", diff <= 0.01 * (b1.com_end - b1.com_start).norm());
+  json.field("dt_converged_1_percent_of_excursion", history <= 0.01 * b1.max_excursion());
+  json.end_object();
+}
 
-    const RunResult big = run_b1({80, 4, 4}, 0.1, 1e-3);
-    json.begin_object("B1_80x4x4");
-    json.field("what", "B1 on the 80 x 4 x 4 mesh to t = 0.1 s");
-    write_run(json, big);
-    json.field("notes", split_note);
-    write_estimated_split(json, big, threads, assembly, cholmod);
-    json.end_object();
-  }
+void b1_80x4x4_section(Json& json, int threads) {
+  omp_set_num_threads(threads);
+  const RunResult big = run_b1({80, 4, 4}, 0.1, 1e-3);
+  json.begin_object("B1_80x4x4");
+  json.field("what", "B1 on the 80 x 4 x 4 mesh to t = 0.1 s");
+  write_run(json, big);
+  json.field("notes", split_note);
+  json.end_object();
 }
 
 // ---------------------------------------------------------------------------------------
@@ -699,23 +689,42 @@ void machine_section(Json& json, const MachineLoad& start, double wall_seconds) 
   json.end_object();
 }
 
+constexpr const char* usage = "usage: elastoslide_bench [--quick] [--out FILE] [--only SECTION[,SECTION...]]\n"
+                              "sections: kernel, assembly (with cholmod), B1 (with B1_dt_check), B1_80x4x4";
+const std::vector<std::string> section_names{"kernel", "assembly", "B1", "B1_80x4x4"};
+
+std::vector<std::string> split_list(const std::string& list) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = list.find(',', start)) != std::string::npos; start = comma + 1)
+    items.push_back(list.substr(start, comma - start));
+  items.push_back(list.substr(start));
+  for (const std::string& item : items)
+    if (std::find(section_names.begin(), section_names.end(), item) == section_names.end())
+      throw std::invalid_argument("unknown section '" + item + "'; " + usage);
+  return items;
+}
+
 int run(int argc, char** argv) {
   bool quick = false;
   std::string out_file;
+  std::vector<std::string> only = section_names;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     if (arg == "--quick") {
       quick = true;
     } else if (arg == "--out" && k + 1 < argc) {
       out_file = argv[++k];
+    } else if (arg == "--only" && k + 1 < argc) {
+      only = split_list(argv[++k]);
     } else if (arg == "-h" || arg == "--help") {
-      std::cout << "usage: elastoslide_bench [--quick] [--out FILE]\n";
+      std::cout << usage << "\n";
       return 0;
     } else {
-      throw std::invalid_argument("unknown or incomplete argument '" + arg +
-                                  "'; usage: elastoslide_bench [--quick] [--out FILE]");
+      throw std::invalid_argument("unknown or incomplete argument '" + arg + "'; " + usage);
     }
   }
+  auto wanted = [&](const char* name) { return std::find(only.begin(), only.end(), name) != only.end(); };
   // Open the output first: a bad path fails before minutes of benchmarking.
   std::ofstream out;
   if (!out_file.empty()) {
@@ -728,11 +737,10 @@ int run(int argc, char** argv) {
   Json json;
   json.begin_object();
   json.field("benchmark", "elastoslide_bench").field("quick", quick);
-  kernel_section(json, quick);
-  std::vector<AssemblyResult> assembly;
-  std::vector<CholmodResult> cholmod;
-  assembly_and_cholmod_sections(json, quick, assembly, cholmod);
-  dynamics_sections(json, quick, default_threads, assembly, cholmod);
+  if (wanted("kernel")) kernel_section(json, quick);
+  if (wanted("assembly")) assembly_and_cholmod_sections(json, quick);
+  if (wanted("B1")) b1_sections(json, quick, default_threads);
+  if (wanted("B1_80x4x4") && !quick) b1_80x4x4_section(json, default_threads);
   machine_section(json, load_at_start, seconds_since(start));
   json.end_object();
   const std::string text = json.str();

@@ -76,3 +76,9 @@ def test_b1_run(report):
     assert b1["steps"] >= 1 and b1["newton_iterations"] >= 1
     assert len(b1["com_final"]) == 3 and all(math.isfinite(x) for x in b1["com_final"])
     assert b1["notes"]
+    split = b1["time_split"]
+    for key in ("assembly_seconds", "factorization_seconds", "solve_seconds", "advance_seconds"):
+        assert positive(split[key]), key
+    assert math.isfinite(split["other_seconds"])
+    assert split["tangent_evaluations"] >= 1 and split["factorizations"] >= 1
+    assert split["solves"] == b1["newton_iterations"]

@@ -1,6 +1,7 @@
 #include "elastoslide/model/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 
@@ -37,6 +38,9 @@ std::vector<NodeComponent> preload_pins(const HexMesh& mesh, const std::vector<I
 }
 
 Scalar dot_full(const NodeArray& a, const NodeArray& b) { return (a.array() * b.array()).sum(); }
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 }  // namespace
 
@@ -104,8 +108,11 @@ Vec2 Simulation::contact_velocity(const VecX& v, std::size_t c) const {
 // is inadmissible.
 bool Simulation::evaluate(const VecX& u, const VecX& v, const VecX& acc, const LoadState& loads, VecX& residual,
                           SparseMatrix* tangent, Scalar tangent_scale, Scalar velocity_scale, VecX* friction_force) {
+  const auto start = Clock::now();
   const NodeArray u_full = model_->displacement_from_free(u, loads);
   const Evaluation ev = model_->evaluate(u_full, loads, residual, tangent);
+  timings_.assembly_seconds += seconds_since(start);
+  ++(tangent ? timings_.tangent_evaluations : timings_.residual_evaluations);
   if (!ev.admissible) return false;
   strain_energy_ = ev.strain_energy;
   if (tangent && tangent_scale != 1) {
@@ -203,6 +210,7 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   energy_.kinetic = 0.5 * v_.dot(mass_ * v_);
   energy_.strain = strain_energy_;
   initial_ = energy_;
+  timings_ = RunTimings{};  // the account starts with the run
 }
 
 bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
@@ -266,9 +274,14 @@ bool Simulation::incremental_step(Scalar h, NewtonReport& report) {
   }
   const VecX residual = mass_ * acc0 + ghat + c_dv0;
   VecX du(un.size());
-  solver_->factorize(tangent_);
-  solver_->solve(-residual, du);
   report = NewtonReport{};
+  const auto start = Clock::now();
+  solver_->factorize(tangent_);
+  report.factorization_seconds = seconds_since(start);
+  const auto factored = Clock::now();
+  solver_->solve(-residual, du);
+  report.solve_seconds = seconds_since(factored);
+  report.factorizations = 1;
   report.iterations = 1;
   report.residual_norms = {residual.norm()};
   const VecX x = un + du;
@@ -307,6 +320,7 @@ void Simulation::accept(const VecX& u, const VecX& v, const VecX& a, const VecX&
 void Simulation::advance(Scalar t_end) {
   require(std::isfinite(t_end), "the end time must be finite");
   if (u_.size() == 0 && model_->dofs().num_free() > 0) initialize(nullptr, nullptr);
+  const auto start = Clock::now();
   std::vector<Scalar> history;
   while (time_ < t_end - 1e-12 * std::max(Scalar(1), std::abs(t_end))) {
     const Scalar remaining = t_end - time_;
@@ -325,6 +339,10 @@ void Simulation::advance(Scalar t_end) {
     } catch (const SolverError& e) {
       report.failure = e.what();
     }
+    timings_.factorization_seconds += report.factorization_seconds;
+    timings_.solve_seconds += report.solve_seconds;
+    timings_.factorizations += report.factorizations;
+    timings_.solves += report.iterations;
     if (ok) {
       time_ += h;
       steps_.push_back({time_, h, report.iterations});
@@ -334,12 +352,15 @@ void Simulation::advance(Scalar t_end) {
     u_ = u0, v_ = v0, a_ = a0, forces_ = f0, friction_ = fr0, drift_ = d0, f_ext_ = e0, energy_ = en0;
     history = report.residual_norms;
     dt_ = 0.5 * h;
-    if (dt_ < options_.dt_min)
+    if (dt_ < options_.dt_min) {
+      timings_.total_seconds += seconds_since(start);
       throw SolverError("time step fell below dt_min = " + std::to_string(options_.dt_min) + " s at t = " +
                             std::to_string(time_) + " s: " + report.failure,
                         time_, history);
+    }
   }
   time_ = std::max(time_, t_end);
+  timings_.total_seconds += seconds_since(start);
 }
 
 SimulationState Simulation::state() const { return {time_, dt_, u_, v_, a_, drift_, energy_, initial_}; }
@@ -364,6 +385,7 @@ void Simulation::restore(const SimulationState& s) {
   f_ext_ = model_->external_forces(model_->displacement_from_free(u_, loads), loads);
   energy_ = s.energy;
   initial_ = s.initial;
+  timings_ = RunTimings{};
 }
 
 Snapshot Simulation::snapshot() const {

@@ -20,6 +20,7 @@
 #include "elastoslide/contact/rough_plane.hpp"
 #include "elastoslide/loads/time_program.hpp"
 #include "elastoslide/model/model.hpp"
+#include "elastoslide/model/run_timings.hpp"
 #include "elastoslide/solver/linear_solver.hpp"
 #include "elastoslide/solver/newton.hpp"
 #include "elastoslide/time/integrator.hpp"
@@ -113,6 +114,8 @@ public:
   Scalar time() const { return time_; }
   Scalar step_size() const { return dt_; }
   const std::vector<StepRecord>& steps() const { return steps_; }
+  /// Wall time and counts of assembly, factorization and solve over all advance() calls.
+  const RunTimings& timings() const { return timings_; }
   const Model& model() const { return *model_; }
   /// Contact points (null without a floor).
   const ContactZone* contact() const { return contact_ ? &*contact_ : nullptr; }
@@ -157,6 +160,7 @@ private:
   Scalar strain_energy_ = 0;
   Energies energy_, initial_;
   std::vector<StepRecord> steps_;
+  RunTimings timings_;
   std::vector<Scalar> last_normal_;  // N_a used at the last evaluation
   std::vector<Mat2> last_damping_;   // −∂f_C/∂v per contact point at the last evaluation
 };

@@ -8,6 +8,7 @@
 /// the caller's LinearSolver, whose symbolic analysis is reused.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -35,6 +36,9 @@ struct NewtonReport {
   std::vector<Scalar> residual_norms;  ///< ‖r‖ before each iteration and at the end [N]
   std::vector<Scalar> energy_norms;    ///< |Δx·r| of each iteration [J]
   int backtracks = 0;                  ///< line-search trials beyond the full step, all iterations
+  int factorizations = 0;              ///< numeric factorizations of the tangent
+  double factorization_seconds = 0;    ///< wall time in LinearSolver::factorize [s]
+  double solve_seconds = 0;            ///< wall time in LinearSolver::solve [s]
   std::string failure;                 ///< why it did not converge (empty if it did)
 };
 
@@ -63,8 +67,14 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
       report.failure = "no convergence in " + std::to_string(options.max_iterations) + " iterations";
       return report;
     }
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
     solver.factorize(tangent);
+    ++report.factorizations;
+    const auto factored = Clock::now();
     solver.solve(-r, dx);
+    report.factorization_seconds += std::chrono::duration<double>(factored - start).count();
+    report.solve_seconds += std::chrono::duration<double>(Clock::now() - factored).count();
     ++report.iterations;
     const Scalar energy = std::abs(dx.dot(r));
     report.energy_norms.push_back(energy);
