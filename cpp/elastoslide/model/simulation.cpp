@@ -211,6 +211,7 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   energy_.strain = strain_energy_;
   initial_ = energy_;
   timings_ = RunTimings{};  // the account starts with the run
+  factor_of_system_ = false;
 }
 
 bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
@@ -241,7 +242,8 @@ bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
   VecX x = un + h * vn;
   const Scalar f_ext_norm = model_->free_from_displacement(f_ext_).norm();
   const Scalar reference = std::max({(mass_ * an).norm(), f_ext_norm, (fn + friction_).norm() + f_ext_norm, 1e-300});
-  report = newton_solve(system, x, tangent_, *solver_, reference, options_.newton);
+  report = newton_solve(system, x, tangent_, *solver_, reference, options_.newton, factor_of_system_);
+  factor_of_system_ = factor_of_system_ || report.factorizations > 0;
   if (!report.converged) return false;
   kinematics(x, acc, vel);
   accept(x, vel, acc, g, fric, loads);
@@ -338,6 +340,7 @@ void Simulation::advance(Scalar t_end) {
       ok = options_.integrator.scheme == TimeScheme::newmark ? newmark_step(h, report) : incremental_step(h, report);
     } catch (const SolverError& e) {
       report.failure = e.what();
+      factor_of_system_ = false;  // a factorization may have failed half-way
     }
     timings_.factorization_seconds += report.factorization_seconds;
     timings_.solve_seconds += report.solve_seconds;

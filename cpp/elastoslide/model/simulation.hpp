@@ -161,6 +161,7 @@ private:
   Energies energy_, initial_;
   std::vector<StepRecord> steps_;
   RunTimings timings_;
+  bool factor_of_system_ = false;  // solver_ holds a factorization of a step tangent (for reuse)
   std::vector<Scalar> last_normal_;  // N_a used at the last evaluation
   std::vector<Mat2> last_damping_;   // −∂f_C/∂v per contact point at the last evaluation
 };

@@ -1,11 +1,13 @@
 #pragma once
 /// @file newton.hpp
-/// Newton–Raphson on the consistent tangent with a line search.
+/// Newton–Raphson on the consistent tangent with a line search, optionally as modified
+/// Newton (the factorization of an earlier tangent reused while it converges fast).
 /// The system is any object with
 ///   bool evaluate(const VecX& x, VecX& residual, SparseMatrix* tangent);
 /// returning false where x is inadmissible (an inverted element, det F ≤ 0); the
-/// line search then shortens the step. The solver owns no state between calls except
-/// the caller's LinearSolver, whose symbolic analysis is reused.
+/// line search then shortens the step. `tangent` null asks for the residual alone.
+/// The solver owns no state between calls except the caller's LinearSolver, whose
+/// symbolic analysis (and, with reuse, numeric factorization) is reused.
 
 #include <algorithm>
 #include <chrono>
@@ -28,6 +30,14 @@ struct NewtonOptions {
   Scalar increment_tolerance = 1e-13;
   /// Line-search trials after the full step.
   int max_backtracks = 10;
+  /// Modified Newton: keep the last factorization for the next corrections (and, when the
+  /// caller says so, for the next solve of the same system) while each correction made
+  /// with it lowers ‖r‖ by the factor reuse_contraction at least; otherwise refactor at
+  /// the current iterate. Convergence is tested exactly as with plain Newton; only the
+  /// corrections differ. Corrections with a reused factor take no line search: one that
+  /// does not lower ‖r‖ is discarded and the tangent refactored.
+  bool reuse_factorization = false;
+  Scalar reuse_contraction = 0.5;
 };
 
 struct NewtonReport {
@@ -37,6 +47,7 @@ struct NewtonReport {
   std::vector<Scalar> energy_norms;    ///< |Δx·r| of each iteration [J]
   int backtracks = 0;                  ///< line-search trials beyond the full step, all iterations
   int factorizations = 0;              ///< numeric factorizations of the tangent
+  int rejected_reuses = 0;             ///< corrections with a reused factor that were discarded
   double factorization_seconds = 0;    ///< wall time in LinearSolver::factorize [s]
   double solve_seconds = 0;            ///< wall time in LinearSolver::solve [s]
   std::string failure;                 ///< why it did not converge (empty if it did)
@@ -44,12 +55,22 @@ struct NewtonReport {
 
 /// Solves residual(x) = 0 from the initial guess `x` (updated in place). `tangent`
 /// must carry the system's sparsity pattern; `solver` must have analyzed it.
+/// `factor_of_system`: the solver holds a factorization of this system's tangent at some
+/// earlier state (e.g. the previous time step's); used only with reuse_factorization.
+///
+/// The tangent is assembled only where a factorization needs it: line-search trials and
+/// the iterates that end the solve evaluate the residual alone.
 template <class System>
 NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& solver,
-                          Scalar reference_force, const NewtonOptions& options) {
+                          Scalar reference_force, const NewtonOptions& options, bool factor_of_system = false) {
+  using Clock = std::chrono::steady_clock;
   NewtonReport report;
   VecX r(x.size()), dx(x.size()), trial(x.size()), r_trial(x.size());
-  if (!system.evaluate(x, r, &tangent)) {
+  // Without reuse every iteration factors the tangent at its iterate: assemble it with the
+  // first residual. With a reusable factor the first iteration tries that one first.
+  bool have_factor = options.reuse_factorization && factor_of_system;
+  bool tangent_at_x = !have_factor;
+  if (!system.evaluate(x, r, tangent_at_x ? &tangent : nullptr)) {
     report.failure = "the initial state is inadmissible (an element with det F <= 0)";
     return report;
   }
@@ -67,29 +88,53 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
       report.failure = "no convergence in " + std::to_string(options.max_iterations) + " iterations";
       return report;
     }
-    using Clock = std::chrono::steady_clock;
+    const bool fresh = !have_factor;  // a Newton direction, from the tangent at x
+    if (fresh && !tangent_at_x && !system.evaluate(x, r, &tangent)) {
+      report.failure = "the iterate became inadmissible";  // not reached: x was admissible
+      return report;
+    }
     const auto start = Clock::now();
-    solver.factorize(tangent);
-    ++report.factorizations;
+    if (fresh) {
+      solver.factorize(tangent);
+      ++report.factorizations;
+      have_factor = true;
+    }
     const auto factored = Clock::now();
     solver.solve(-r, dx);
     report.factorization_seconds += std::chrono::duration<double>(factored - start).count();
     report.solve_seconds += std::chrono::duration<double>(Clock::now() - factored).count();
+    tangent_at_x = false;
     ++report.iterations;
     const Scalar energy = std::abs(dx.dot(r));
     report.energy_norms.push_back(energy);
-    if (report.iterations == 1) energy0 = energy;
+    if (energy0 == 0) energy0 = energy;
     // At round-off level the residual may stall above a tight tolerance: accept the
     // step when the energy or increment norm says the correction is negligible.
     if (report.iterations > 1 &&
         (energy <= options.energy_tolerance * energy0 || dx.norm() <= options.increment_tolerance * x.norm())) {
       x += dx;
-      if (!system.evaluate(x, r, &tangent)) {
+      if (!system.evaluate(x, r, nullptr)) {
         report.failure = "the last correction made an element inadmissible";
         return report;
       }
       report.residual_norms.push_back(r.norm());
       break;
+    }
+    if (!fresh) {
+      // Modified Newton step with a factor of an earlier tangent: kept if it lowers ‖r‖;
+      // the factor is kept while each such step contracts ‖r‖ by reuse_contraction.
+      trial = x + dx;
+      const bool admissible = system.evaluate(trial, r_trial, nullptr) && std::isfinite(r_trial.squaredNorm());
+      const Scalar trial_norm = admissible ? r_trial.norm() : norm;
+      if (!admissible || trial_norm > options.reuse_contraction * norm) have_factor = false;
+      if (admissible && trial_norm < norm) {
+        x = trial;
+        r = r_trial;
+      } else {
+        ++report.rejected_reuses;
+        if (report.iterations == 1) energy0 = 0;  // the energy scale comes from a kept correction
+      }
+      continue;
     }
     // A full step that lowers ‖r‖ is kept. Otherwise, a line search on the slope
     // s(α) = Δx·r(x + αΔx) (Crisfield; Bonet & Wood §7.6), which for a conservative
@@ -100,7 +145,7 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
     bool accepted = false;
     for (int k = 0; k <= options.max_backtracks; ++k) {
       trial = x + alpha * dx;
-      if (!system.evaluate(trial, r_trial, &tangent) || !std::isfinite(r_trial.squaredNorm())) {
+      if (!system.evaluate(trial, r_trial, nullptr) || !std::isfinite(r_trial.squaredNorm())) {
         alpha *= 0.5;
         ++report.backtracks;
         continue;
@@ -116,11 +161,13 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
     }
     if (!accepted) {
       report.failure = "the line search found no admissible step (every trial inverts an element)";
-      system.evaluate(x, r, &tangent);  // leave the tangent consistent with x
       return report;
     }
     x = trial;
     r = r_trial;
+    // Plain Newton factors the next tangent; modified Newton keeps this factor, unless
+    // the line search had to shorten the step (the tangent is then a poor model).
+    have_factor = options.reuse_factorization && alpha == 1;
   }
   report.converged = true;
   return report;
