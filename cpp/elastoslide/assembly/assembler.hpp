@@ -148,26 +148,34 @@ private:
   void for_each_element_coloured(Body&& body) const {
     std::exception_ptr error;
     Index error_element = num_elements_;
-#pragma omp parallel if (num_elements_ >= parallel_threshold)
-    {
-      for (Index c = 0; c < num_colours(); ++c) {
-        const Index begin = colour_offsets_[c], end = colour_offsets_[c + 1];
-#pragma omp for schedule(static)
-        for (Index i = begin; i < end; ++i) {
-          const Index e = colour_elements_[i];
-          try {
-            body(e);
-          } catch (...) {
-            // An exception must not leave the parallel region; keep the lowest element's.
+    auto visit = [&](Index e) {
+      try {
+        body(e);
+      } catch (...) {
+        // An exception must not leave a parallel region; keep the lowest element's.
 #pragma omp critical(elastoslide_assembler_error)
-            {
-              if (e < error_element) {
-                error_element = e;
-                error = std::current_exception();
-              }
-            }
+        {
+          if (e < error_element) {
+            error_element = e;
+            error = std::current_exception();
           }
-        }  // implicit barrier: the next colour starts after this one is complete
+        }
+      }
+    };
+    if (num_elements_ < parallel_threshold) {
+      // No OpenMP region at all, not even a one-thread one: entering it makes libgomp
+      // re-dock the pool threads that CHOLMOD's parallel regions left, a futex wake-up per
+      // call (a quarter of the run time of small models, seen with perf).
+      for (Index e : colour_elements_) visit(e);
+    } else {
+#pragma omp parallel
+      {
+        for (Index c = 0; c < num_colours(); ++c) {
+          const Index begin = colour_offsets_[c], end = colour_offsets_[c + 1];
+#pragma omp for schedule(static)
+          for (Index i = begin; i < end; ++i) visit(colour_elements_[i]);
+          // implicit barrier: the next colour starts after this one is complete
+        }
       }
     }
     if (error) std::rethrow_exception(error);

@@ -211,7 +211,7 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   energy_.strain = strain_energy_;
   initial_ = energy_;
   timings_ = RunTimings{};  // the account starts with the run
-  factor_of_system_ = false;
+  factor_step_ = 0;
 }
 
 bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
@@ -242,8 +242,13 @@ bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
   VecX x = un + h * vn;
   const Scalar f_ext_norm = model_->free_from_displacement(f_ext_).norm();
   const Scalar reference = std::max({(mass_ * an).norm(), f_ext_norm, (fn + friction_).norm() + f_ext_norm, 1e-300});
-  report = newton_solve(system, x, tangent_, *solver_, reference, options_.newton, factor_of_system_);
-  factor_of_system_ = factor_of_system_ || report.factorizations > 0;
+  // The last step's factorization is reused only if the step size alone leaves its mass
+  // term M/(βh²) within the reuse contraction: soft, mass-dominated modes would otherwise
+  // converge no faster than that change.
+  const bool reusable = factor_step_ > 0 &&
+                        std::abs(factor_step_ * factor_step_ / (h * h) - 1) <= options_.newton.reuse_contraction;
+  report = newton_solve(system, x, tangent_, *solver_, reference, options_.newton, reusable);
+  if (report.factorizations > 0) factor_step_ = h;
   if (!report.converged) return false;
   kinematics(x, acc, vel);
   accept(x, vel, acc, g, fric, loads);
@@ -340,7 +345,7 @@ void Simulation::advance(Scalar t_end) {
       ok = options_.integrator.scheme == TimeScheme::newmark ? newmark_step(h, report) : incremental_step(h, report);
     } catch (const SolverError& e) {
       report.failure = e.what();
-      factor_of_system_ = false;  // a factorization may have failed half-way
+      factor_step_ = 0;  // a factorization may have failed half-way
     }
     timings_.factorization_seconds += report.factorization_seconds;
     timings_.solve_seconds += report.solve_seconds;

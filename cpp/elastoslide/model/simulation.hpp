@@ -46,7 +46,13 @@ struct DynamicLoads {
 
 struct SimulationOptions {
   IntegratorParameters integrator;
-  NewtonOptions newton;
+  /// Newton's options. Default: modified Newton, the last factorization reused across
+  /// iterations and steps while it converges fast (NewtonOptions::reuse_factorization).
+  NewtonOptions newton = [] {
+    NewtonOptions o;
+    o.reuse_factorization = true;
+    return o;
+  }();
   Scalar dt = 1e-3;         ///< largest step [s]
   /// The first step is dt × first_step [-]: loads switched on at t = 0 (and friction,
   /// which builds up within ε/|a| of the start) are then resolved; the step grows from there.
@@ -161,7 +167,7 @@ private:
   Energies energy_, initial_;
   std::vector<StepRecord> steps_;
   RunTimings timings_;
-  bool factor_of_system_ = false;  // solver_ holds a factorization of a step tangent (for reuse)
+  Scalar factor_step_ = 0;  // step size of the tangent solver_ holds factored (0: none), for reuse
   std::vector<Scalar> last_normal_;  // N_a used at the last evaluation
   std::vector<Mat2> last_damping_;   // −∂f_C/∂v per contact point at the last evaluation
 };

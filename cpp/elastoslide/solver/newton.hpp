@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -37,7 +38,7 @@ struct NewtonOptions {
   /// corrections differ. Corrections with a reused factor take no line search: one that
   /// does not lower ‖r‖ is discarded and the tangent refactored.
   bool reuse_factorization = false;
-  Scalar reuse_contraction = 0.5;
+  Scalar reuse_contraction = 0.25;
 };
 
 struct NewtonReport {
@@ -170,6 +171,11 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
     have_factor = options.reuse_factorization && alpha == 1;
   }
   report.converged = true;
+#ifdef ELASTOSLIDE_NEWTON_TRACE
+  std::fprintf(stderr, "NT it=%d fac=%d rej=%d tol=%.3e :", report.iterations, report.factorizations, report.rejected_reuses, tolerance);
+  for (double v : report.residual_norms) std::fprintf(stderr, " %.2e", v);
+  std::fprintf(stderr, "\n");
+#endif
   return report;
 }
 
