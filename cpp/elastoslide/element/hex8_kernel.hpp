@@ -52,11 +52,98 @@ struct ElementResult {
   void clear() { energy = 0; force.setZero(); tangent.setZero(); }
 };
 
+/// Where a kernel adds its results: energy, force and, if `tangent` is not null, the
+/// tangent (which must be symmetric on entry, e.g. zero). Lets the assembly pass its own
+/// element buffers, and skip the tangent's storage for a residual alone.
+struct ElementOutput {
+  Scalar& energy;
+  Vec24& force;
+  Mat24* tangent;
+  ElementOutput(Scalar& energy_, Vec24& force_, Mat24* tangent_) : energy(energy_), force(force_), tangent(tangent_) {}
+  ElementOutput(ElementResult& r, bool with_tangent) : ElementOutput(r.energy, r.force, with_tangent ? &r.tangent : nullptr) {}
+};
+
 /// Deformation gradient F = I + Σ_a u_a ⊗ ∇N_a from material gradients `grad` (8×3)
 /// and nodal displacements `u` (8×3).
 inline Mat3 deformation_gradient(const Mat83& grad, const Mat83& u) {
   return Mat3::Identity() + u.transpose() * grad;
 }
+
+namespace hex8_detail {
+
+/// Adds weight w times a point's force and (if out.tangent) the UPPER 8-row slabs of its
+/// tangent, from F, S and ℂ at the point (grad: dN/dX there). The tangent's lower part
+/// below the slabs is left stale: finish_tangent() mirrors it once per element.
+///
+/// Layout, chosen for SIMD: Bᵀ (24×6, column-major, δE = B δu in engineering Voigt) and
+/// (ℂB)ᵀ = Bᵀ(wℂ) are tall matrices whose 24-long columns are three 8-double vectors;
+/// column j of Bᵀ(ℂB) is then Bᵀ times the j-th row of Bᵀ(wℂ), computed only for the
+/// 8-row slabs that reach the diagonal (rows < 8⌈(j+1)/8⌉): 2/3 of the full product.
+inline void add_point(const Mat83& grad, Scalar w, const Mat3& f, const Mat3& s, const Mat6& c, const ElementOutput& out) {
+  // f_a = P ∇N_a with P = F S the first Piola–Kirchhoff stress.
+  const Eigen::Matrix<Scalar, 8, 3> fa = grad * (w * f * s).transpose();
+  for (int a = 0; a < 8; ++a) out.force.segment<3>(3 * a) += fa.row(a).transpose();
+  if (!out.tangent) return;
+  Mat24& k = *out.tangent;
+
+  Eigen::Matrix<Scalar, 24, 6> bt;
+  for (int a = 0; a < 8; ++a) {
+    const Scalar g0 = grad(a, 0), g1 = grad(a, 1), g2 = grad(a, 2);
+    for (int i = 0; i < 3; ++i) {
+      const int row = 3 * a + i;
+      bt(row, 0) = f(i, 0) * g0;
+      bt(row, 1) = f(i, 1) * g1;
+      bt(row, 2) = f(i, 2) * g2;
+      bt(row, 3) = f(i, 0) * g1 + f(i, 1) * g0;
+      bt(row, 4) = f(i, 1) * g2 + f(i, 2) * g1;
+      bt(row, 5) = f(i, 2) * g0 + f(i, 0) * g2;
+    }
+  }
+  const Eigen::Matrix<Scalar, 24, 6> cbt = bt * (w * c);  // (ℂB)ᵀ, ℂ symmetric
+  for (int j = 0; j < 24; ++j) {
+    const Vec6 cb = cbt.row(j).transpose();
+    k.col(j).segment<8>(0).noalias() += bt.topRows<8>() * cb;
+    if (j >= 8) k.col(j).segment<8>(8).noalias() += bt.middleRows<8>(8) * cb;
+    if (j >= 16) k.col(j).segment<8>(16).noalias() += bt.bottomRows<8>() * cb;
+  }
+  // Geometric stiffness δ_ij ∇N_aᵀ S ∇N_b, upper node blocks (a ≤ b).
+  const Eigen::Matrix<Scalar, 8, 3> gs = grad * (w * s);
+  for (int b = 0; b < 8; ++b)
+    for (int a = 0; a <= b; ++a) {
+      const Scalar g = gs.row(a).dot(grad.row(b));
+      for (int i = 0; i < 3; ++i) k(3 * a + i, 3 * b + i) += g;
+    }
+}
+
+/// Mirrors the upper triangle of an element tangent into the lower one.
+inline void finish_tangent(const ElementOutput& out) {
+  if (!out.tangent) return;
+  Mat24& k = *out.tangent;
+  for (int j = 0; j < 24; ++j)
+    for (int i = j + 1; i < 24; ++i) k(i, j) = k(j, i);
+}
+
+/// H, F and the Green strain E = ½(H + Hᵀ + HᵀH) (not ½(FᵀF − I): no cancellation at
+/// small strain) at a point; false if det F ≤ 0.
+inline bool point_kinematics(const Mat83& grad, const Mat83& u, Mat3& f, Mat3& e) {
+  const Mat3 h = u.transpose() * grad;  // displacement gradient H
+  f = Mat3::Identity() + h;
+  e = 0.5 * (h + h.transpose() + h.transpose() * h);
+  return f.determinant() > 0;
+}
+
+/// One point of weight w: energy, force and the upper tangent slabs (see add_point).
+template <class Law>
+bool add_law_point(const Law& law, const Mat83& grad, Scalar w, const Mat83& u, const ElementOutput& out) {
+  Mat3 f, e, s;
+  Mat6 c;
+  if (!point_kinematics(grad, u, f, e) || !law.stress_tangent(e, s, c)) return false;
+  out.energy += w * law.energy(e);
+  add_point(grad, w, f, s, c, out);
+  return true;
+}
+
+}  // namespace hex8_detail
 
 /// Adds `scale` times one integration point's energy, force and (if `with_tangent`)
 /// tangent to `out`; `dvol` is the point's reference volume. Returns false if
@@ -64,52 +151,24 @@ inline Mat3 deformation_gradient(const Mat83& grad, const Mat83& u) {
 template <class Law>
 bool add_integration_point(const Law& law, const Mat83& grad, Scalar dvol, const Mat83& u, Scalar scale,
                            bool with_tangent, ElementResult& out) {
-  const Mat3 h = u.transpose() * grad;  // displacement gradient H
-  const Mat3 f = Mat3::Identity() + h;
-  if (!(f.determinant() > 0)) return false;
-  // E = ½(H + Hᵀ + HᵀH), not ½(FᵀF − I): no cancellation at small strain.
-  const Mat3 e = 0.5 * (h + h.transpose() + h.transpose() * h);
-  Mat3 s;
-  Mat6 c;
-  if (!law.stress_tangent(e, s, c)) return false;
-  const Scalar w = scale * dvol;
-  out.energy += w * law.energy(e);
-
-  // f_a = P ∇N_a with P = F S the first Piola–Kirchhoff stress.
-  const Eigen::Matrix<Scalar, 8, 3> fa = grad * (f * s).transpose();
-  for (int a = 0; a < 8; ++a) out.force.segment<3>(3 * a) += w * fa.row(a).transpose();
-  if (!with_tangent) return true;
-
-  // B (6×24): δE (engineering Voigt) = B δu.
-  Eigen::Matrix<Scalar, 6, 24> b;
-  for (int a = 0; a < 8; ++a) {
-    const Scalar g0 = grad(a, 0), g1 = grad(a, 1), g2 = grad(a, 2);
-    for (int i = 0; i < 3; ++i) {
-      const int col = 3 * a + i;
-      b(0, col) = f(i, 0) * g0;
-      b(1, col) = f(i, 1) * g1;
-      b(2, col) = f(i, 2) * g2;
-      b(3, col) = f(i, 0) * g1 + f(i, 1) * g0;
-      b(4, col) = f(i, 1) * g2 + f(i, 2) * g1;
-      b(5, col) = f(i, 2) * g0 + f(i, 0) * g2;
-    }
-  }
-  const Eigen::Matrix<Scalar, 6, 24> cb = (w * c) * b;
-  out.tangent.noalias() += b.transpose().lazyProduct(cb);  // fixed-size: no GEMM packing
-  // Geometric stiffness: δ_ij ∇N_aᵀ S ∇N_b.
-  const Eigen::Matrix<Scalar, 8, 8> g = w * grad * s * grad.transpose();
-  for (int a = 0; a < 8; ++a)
-    for (int bb = 0; bb < 8; ++bb) out.tangent.block<3, 3>(3 * a, 3 * bb).diagonal().array() += g(a, bb);
-  return true;
+  const ElementOutput o(out, with_tangent);
+  const bool ok = hex8_detail::add_law_point(law, grad, scale * dvol, u, o);
+  hex8_detail::finish_tangent(o);
+  return ok;
 }
 
 /// Full-integration (2×2×2) element. Adds to `out`; returns false on det F ≤ 0.
 template <class Law>
-bool plain_element(const Law& law, const hex8::Geometry& geo, const Mat83& u, bool with_tangent,
-                   ElementResult& out) {
+bool plain_element(const Law& law, const hex8::Geometry& geo, const Mat83& u, const ElementOutput& out) {
   bool ok = true;
-  for (int q = 0; q < 8; ++q) ok &= add_integration_point(law, geo.grad[q], geo.dvol[q], u, 1.0, with_tangent, out);
+  for (int q = 0; q < 8; ++q) ok &= hex8_detail::add_law_point(law, geo.grad[q], geo.dvol[q], u, out);
+  hex8_detail::finish_tangent(out);
   return ok;
+}
+
+template <class Law>
+bool plain_element(const Law& law, const hex8::Geometry& geo, const Mat83& u, bool with_tangent, ElementResult& out) {
+  return plain_element(law, geo, u, ElementOutput(out, with_tangent));
 }
 
 /// Stabilization parameter φ of an element of a body whose long axis is Z, for a
@@ -150,11 +209,26 @@ inline ElasticConstants stabilization_constants(const ElasticConstants& c) {
 /// stabilization_parameter(). Adds to `out`; returns false on det F ≤ 0.
 template <class Law>
 bool stabilized_element(const Law& law, const Law& stab, Scalar phi, const hex8::Geometry& geo, const Mat83& u,
-                        bool with_tangent, ElementResult& out) {
-  bool ok = add_integration_point(law, geo.mean_grad, geo.volume, u, 1.0, with_tangent, out);
-  ok &= add_integration_point(stab, geo.mean_grad, geo.volume, u, -phi, with_tangent, out);
-  for (int q = 0; q < 8; ++q) ok &= add_integration_point(stab, geo.grad[q], geo.dvol[q], u, phi, with_tangent, out);
+                        const ElementOutput& out) {
+  // The two mean-strain terms V W(F̄) − φ V W_s(F̄) share F̄ and B: one point with
+  // S = S − φ S_s and ℂ = ℂ − φ ℂ_s.
+  Mat3 f, e, s, s_stab;
+  Mat6 c, c_stab;
+  bool ok = hex8_detail::point_kinematics(geo.mean_grad, u, f, e) && law.stress_tangent(e, s, c) &&
+            stab.stress_tangent(e, s_stab, c_stab);
+  if (ok) {
+    out.energy += geo.volume * (law.energy(e) - phi * stab.energy(e));
+    hex8_detail::add_point(geo.mean_grad, geo.volume, f, s - phi * s_stab, c - phi * c_stab, out);
+  }
+  for (int q = 0; q < 8; ++q) ok &= hex8_detail::add_law_point(stab, geo.grad[q], phi * geo.dvol[q], u, out);
+  hex8_detail::finish_tangent(out);
   return ok;
+}
+
+template <class Law>
+bool stabilized_element(const Law& law, const Law& stab, Scalar phi, const hex8::Geometry& geo, const Mat83& u,
+                        bool with_tangent, ElementResult& out) {
+  return stabilized_element(law, stab, phi, geo, u, ElementOutput(out, with_tangent));
 }
 
 }  // namespace elastoslide

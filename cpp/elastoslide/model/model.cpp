@@ -50,17 +50,17 @@ Mat83 Model::element_displacement(const NodeArray& u, Index e) const {
   return ue;
 }
 
-// Calls fn(e, result) for every element in parallel (colour by colour); false if any
-// element is inadmissible.
+// Calls fn(element) with element(e, ElementOutput) evaluating element e (in parallel,
+// colour by colour, when fn hands it to the assembler); false if any is inadmissible.
 template <class Law, class Fn>
-bool Model::for_each_element_result(const Law& law, const NodeArray& u, bool with_tangent, Fn&& fn) const {
+bool Model::for_each_element_result(const Law& law, const NodeArray& u, Fn&& fn) const {
   const Law stab = law.with_constants(stabilization_constants(law.constants()));
   std::atomic<bool> ok{true};
-  auto element = [&](Index e, ElementResult& r) {
+  auto element = [&](Index e, const ElementOutput& out) {
     const Mat83 ue = element_displacement(u, e);
     const bool good = technology_ == ElementTechnology::plain
-                          ? plain_element(law, geometry_[e], ue, with_tangent, r)
-                          : stabilized_element(law, stab, phi_[e], geometry_[e], ue, with_tangent, r);
+                          ? plain_element(law, geometry_[e], ue, out)
+                          : stabilized_element(law, stab, phi_[e], geometry_[e], ue, out);
     if (!good) ok.store(false, std::memory_order_relaxed);
   };
   fn(element);
@@ -68,60 +68,65 @@ bool Model::for_each_element_result(const Law& law, const NodeArray& u, bool wit
 }
 
 NodeArray Model::external_forces(const NodeArray& displacement, const LoadState& loads) const {
-  require(loads.couple_moments.size() == couples_.size(),
-          "expected " + std::to_string(couples_.size()) + " couple moments, got " +
-              std::to_string(loads.couple_moments.size()));
-  NodeArray f = nodal_masses_ * loads.body_acceleration.transpose();
-  require(loads.nodal_load_factors.empty() || loads.nodal_load_factors.size() == nodal_loads_.size(),
-          "expected " + std::to_string(nodal_loads_.size()) + " nodal load factors, got " +
-              std::to_string(loads.nodal_load_factors.size()));
+  EvaluationBuffers buffers;
+  external_forces(displacement, loads, buffers);
+  return std::move(buffers.external_forces);
+}
+
+void Model::external_forces(const NodeArray& displacement, const LoadState& loads, EvaluationBuffers& buffers) const {
+  // Messages are built only on failure: no allocation on the repeated path.
+  if (loads.couple_moments.size() != couples_.size())
+    throw InputError("expected " + std::to_string(couples_.size()) + " couple moments, got " +
+                     std::to_string(loads.couple_moments.size()));
+  if (!loads.nodal_load_factors.empty() && loads.nodal_load_factors.size() != nodal_loads_.size())
+    throw InputError("expected " + std::to_string(nodal_loads_.size()) + " nodal load factors, got " +
+                     std::to_string(loads.nodal_load_factors.size()));
+  NodeArray& f = buffers.external_forces;
+  f.noalias() = nodal_masses_ * loads.body_acceleration.transpose();
   for (std::size_t k = 0; k < nodal_loads_.size(); ++k) {
     const Scalar factor = loads.nodal_load_factors.empty() ? 1.0 : loads.nodal_load_factors[k];
     for (Index n : nodal_loads_[k].nodes) f.row(n) += factor * nodal_loads_[k].force.transpose();
   }
   if (!couples_.empty()) {
-    const NodeArray x = mesh_.nodes + displacement;
-    for (std::size_t c = 0; c < couples_.size(); ++c) couples_[c].add_forces(x, loads.couple_moments[c], f);
+    buffers.positions = mesh_.nodes + displacement;
+    for (std::size_t c = 0; c < couples_.size(); ++c)
+      couples_[c].add_forces(buffers.positions, loads.couple_moments[c], f);
   }
-  return f;
 }
 
 Evaluation Model::evaluate(const NodeArray& displacement, const LoadState& loads, VecX& residual,
-                           SparseMatrix* tangent) const {
+                           SparseMatrix* tangent, EvaluationBuffers* buffers) const {
+  EvaluationBuffers local;
+  EvaluationBuffers& buf = buffers ? *buffers : local;
+  std::vector<Scalar>& energy = buf.element_energy;
+  energy.resize(mesh_.num_elements());
   Evaluation out;
-  std::vector<Scalar> energy(mesh_.num_elements());
   out.admissible = std::visit(
       [&](const auto& law) {
-        return for_each_element_result(law, displacement, tangent != nullptr, [&](auto&& element) {
-          auto fn = [&](Index e, Vec24& f, Mat24& k) {
-            ElementResult r;
-            element(e, r);
-            energy[e] = r.energy;
-            f = r.force;
-            k = r.tangent;
-          };
+        return for_each_element_result(law, displacement, [&](auto&& element) {
+          // The kernels add into the assembler's zeroed element buffers.
           if (tangent)
-            assembler_.assemble(fn, *tangent, residual, true);
+            assembler_.assemble([&](Index e, Vec24& f, Mat24& k) { element(e, ElementOutput(energy[e] = 0, f, &k)); },
+                                *tangent, residual, true);
           else
-            assembler_.assemble_vector([&](Index e, Vec24& f) {
-              Mat24 unused;
-              fn(e, f, unused);
-            }, residual);
+            assembler_.assemble_vector([&](Index e, Vec24& f) { element(e, ElementOutput(energy[e] = 0, f, nullptr)); },
+                                       residual);
         });
       },
       material_);
   for (Scalar w : energy) out.strain_energy += w;
 
-  const NodeArray f_ext = external_forces(displacement, loads);
+  external_forces(displacement, loads, buf);
+  const NodeArray& f_ext = buf.external_forces;
   for (Index n = 0; n < mesh_.num_nodes(); ++n)
     for (int i = 0; i < 3; ++i) {
       const Index eq = dofs_.equation(n, i);
       if (eq >= 0) residual[eq] -= f_ext(n, i);
     }
   if (tangent) {
-    const NodeArray x = mesh_.nodes + displacement;
+    buf.positions = mesh_.nodes + displacement;
     for (std::size_t c = 0; c < couples_.size(); ++c)
-      couples_[c].for_each_load_stiffness(x, loads.couple_moments[c], [&](Index a, int i, Index b, int j, Scalar v) {
+      couples_[c].for_each_load_stiffness(buf.positions, loads.couple_moments[c], [&](Index a, int i, Index b, int j, Scalar v) {
         const Index row = dofs_.equation(a, i), col = dofs_.equation(b, j);
         if (row >= 0 && col >= 0) tangent->valuePtr()[assembler_.find_slot(row, col)] -= v;
       });
@@ -133,11 +138,11 @@ NodeArray Model::nodal_residual(const NodeArray& displacement, const LoadState& 
   NodeArray r = -external_forces(displacement, loads);
   std::visit(
       [&](const auto& law) {
-        for_each_element_result(law, displacement, false, [&](auto&& element) {
+        for_each_element_result(law, displacement, [&](auto&& element) {
           // Serial: runs once per load step, for reactions.
           for (Index e = 0; e < mesh_.num_elements(); ++e) {
             ElementResult res;
-            element(e, res);
+            element(e, ElementOutput(res, false));
             for (int a = 0; a < 8; ++a) r.row(mesh_.elements(e, a)) += res.force.segment<3>(3 * a).transpose();
           }
         });
@@ -189,14 +194,24 @@ NodeArray Model::mass_times(const NodeArray& velocity) const {
 }
 
 NodeArray Model::displacement_from_free(const VecX& free, const LoadState& loads) const {
-  const VecX full = dofs_.expand(free);
-  NodeArray u = Eigen::Map<const NodeArray>(full.data(), mesh_.num_nodes(), 3);
-  if (loads.prescribed_displacement.size() == 0) return u;
+  NodeArray u;
+  displacement_from_free(free, loads, u);
+  return u;
+}
+
+void Model::displacement_from_free(const VecX& free, const LoadState& loads, NodeArray& u) const {
+  if (free.size() != dofs_.num_free())  // the message is built only on failure: no allocation
+    throw InputError("expected " + std::to_string(dofs_.num_free()) + " free DOF values, got " +
+                     std::to_string(free.size()));
+  u.setZero(mesh_.num_nodes(), 3);
+  // Row-major N×3: global dof 3·node + component is the linear index.
+  const std::vector<Index>& global = dofs_.free_to_global();
+  for (Index k = 0; k < free.size(); ++k) u.data()[global[k]] = free[k];
+  if (loads.prescribed_displacement.size() == 0) return;
   require(loads.prescribed_displacement.rows() == mesh_.num_nodes(),
           "the prescribed displacement must have one row per node (" + std::to_string(mesh_.num_nodes()) + "), got " +
               std::to_string(loads.prescribed_displacement.rows()));
   for (Index dof : dofs_.constrained_dofs()) u(dof / 3, dof % 3) = loads.prescribed_displacement(dof / 3, dof % 3);
-  return u;
 }
 
 VecX Model::free_from_displacement(const NodeArray& displacement) const {

@@ -32,6 +32,14 @@ struct LoadState {
   NodeArray prescribed_displacement;
 };
 
+/// Scratch of Model::evaluate() and external_forces(), kept by a caller that evaluates
+/// repeatedly so that no evaluation allocates (sized on first use).
+struct EvaluationBuffers {
+  std::vector<Scalar> element_energy;
+  NodeArray external_forces;  ///< f_ext (N×3) of the last external_forces() into these buffers
+  NodeArray positions;
+};
+
 /// Residual pieces at one state, for reports and reactions.
 struct Evaluation {
   bool admissible = true;  ///< false if an element has det F ≤ 0
@@ -65,8 +73,9 @@ public:
 
   /// Residual r = f_int(u) − f_ext(u) on the free DOFs (size num_free) and, if
   /// `tangent` is given (a copy of assembler().pattern()), ∂r/∂u there.
+  /// `buffers`, if given, are used for the scratch (no allocation once they are sized).
   Evaluation evaluate(const NodeArray& displacement, const LoadState& loads, VecX& residual,
-                      SparseMatrix* tangent) const;
+                      SparseMatrix* tangent, EvaluationBuffers* buffers = nullptr) const;
 
   /// Nodal forces f_int − f_ext on every node (N×3) [N]; at the constrained DOFs of an
   /// equilibrium state this is the reaction, the force the supports exert on the body.
@@ -74,6 +83,8 @@ public:
 
   /// External nodal forces f_ext at `displacement` (N×3) [N].
   NodeArray external_forces(const NodeArray& displacement, const LoadState& loads) const;
+  /// As external_forces(), into buffers.external_forces.
+  void external_forces(const NodeArray& displacement, const LoadState& loads, EvaluationBuffers& buffers) const;
 
   /// Green strain E and Cauchy stress σ = F S Fᵀ / J of each element at its mean
   /// deformation gradient F̄ (the stabilized element's stress point), as E×6 Voigt
@@ -85,11 +96,13 @@ public:
   /// Full displacement (N×3) from the free DOF vector, with the constrained DOFs
   /// taken from loads.prescribed_displacement (zero if that is empty).
   NodeArray displacement_from_free(const VecX& free, const LoadState& loads) const;
+  /// As displacement_from_free(), into `displacement` (resized only if needed).
+  void displacement_from_free(const VecX& free, const LoadState& loads, NodeArray& displacement) const;
   VecX free_from_displacement(const NodeArray& displacement) const;
 
 private:
   template <class Law, class Fn>
-  bool for_each_element_result(const Law& law, const NodeArray& u, bool with_tangent, Fn&& fn) const;
+  bool for_each_element_result(const Law& law, const NodeArray& u, Fn&& fn) const;
   Mat83 element_displacement(const NodeArray& u, Index e) const;
 
   HexMesh mesh_;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <functional>
 
 #include "elastoslide/error.hpp"
 #include "elastoslide/model/static_solver.hpp"
@@ -37,8 +36,6 @@ std::vector<NodeComponent> preload_pins(const HexMesh& mesh, const std::vector<I
   return {{first, 0}, {first, 2}, {last, 0}};
 }
 
-Scalar dot_full(const NodeArray& a, const NodeArray& b) { return (a.array() * b.array()).sum(); }
-
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -67,6 +64,8 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
                                    loads_.nodal_loads);
   mass_ = model_->assembler().pattern();
   model_->assemble_mass(mass_);
+  mass_entries_ = mass_;
+  mass_entries_.prune(Scalar(0));
   tangent_ = model_->assembler().pattern();
   solver_ = make_linear_solver(options_.linear_solver);
   solver_->analyze(tangent_);
@@ -91,10 +90,17 @@ Simulation::~Simulation() = default;
 
 LoadState Simulation::loads_at(Scalar t) const {
   LoadState s;
-  for (const Program& p : loads_.couple_programs) s.couple_moments.push_back(p->value(t));
-  for (const Program& p : loads_.nodal_programs) s.nodal_load_factors.push_back(p->value(t));
-  s.body_acceleration = Vec3(0, -loads_.gravity, 0);
+  loads_at(t, s);
   return s;
+}
+
+void Simulation::loads_at(Scalar t, LoadState& s) const {
+  s.couple_moments.resize(loads_.couple_programs.size());
+  for (std::size_t k = 0; k < s.couple_moments.size(); ++k) s.couple_moments[k] = loads_.couple_programs[k]->value(t);
+  s.nodal_load_factors.resize(loads_.nodal_programs.size());
+  for (std::size_t k = 0; k < s.nodal_load_factors.size(); ++k)
+    s.nodal_load_factors[k] = loads_.nodal_programs[k]->value(t);
+  s.body_acceleration = Vec3(0, -loads_.gravity, 0);
 }
 
 Vec2 Simulation::contact_velocity(const VecX& v, std::size_t c) const {
@@ -109,8 +115,8 @@ Vec2 Simulation::contact_velocity(const VecX& v, std::size_t c) const {
 bool Simulation::evaluate(const VecX& u, const VecX& v, const VecX& acc, const LoadState& loads, VecX& residual,
                           SparseMatrix* tangent, Scalar tangent_scale, Scalar velocity_scale, VecX* friction_force) {
   const auto start = Clock::now();
-  const NodeArray u_full = model_->displacement_from_free(u, loads);
-  const Evaluation ev = model_->evaluate(u_full, loads, residual, tangent);
+  model_->displacement_from_free(u, loads, u_full_);
+  const Evaluation ev = model_->evaluate(u_full_, loads, residual, tangent, &buffers_);
   timings_.assembly_seconds += seconds_since(start);
   ++(tangent ? timings_.tangent_evaluations : timings_.residual_evaluations);
   if (!ev.admissible) return false;
@@ -214,44 +220,55 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   factor_step_ = 0;
 }
 
+// Newton's system of a Newmark/HHT step from the state (u_, v_, a_, forces_) over h:
+// r(x) = (1 + α) G(x) + M a(x) − α G_n, with the Newmark a(x), v(x). It keeps G, f_C
+// (in g_, fric_) and the strain energy of its last evaluation, which is the accepted
+// state when Newton converges.
+struct Simulation::NewmarkSystem {
+  Simulation& sim;
+  Scalar h, cm, cv, w;
+
+  void kinematics(const VecX& x) {
+    const IntegratorParameters& p = sim.options_.integrator;
+    sim.acc_ = cm * (x - sim.u_ - h * sim.v_) - (0.5 / p.beta - 1) * sim.a_;
+    sim.vel_ = sim.v_ + h * ((1 - p.gamma) * sim.a_ + p.gamma * sim.acc_);
+  }
+  bool evaluate(const VecX& x, VecX& r, SparseMatrix* k) {
+    kinematics(x);
+    if (!sim.evaluate(x, sim.vel_, sim.acc_, sim.step_loads_, r, k, w, cv, &sim.fric_)) return false;
+    sim.g_ = r;
+    r.noalias() = sim.mass_entries_ * sim.acc_;
+    r += w * sim.g_ - sim.options_.integrator.alpha * sim.forces_;
+    if (k) {
+      Eigen::Map<VecX>(k->valuePtr(), k->nonZeros()) +=
+          cm * Eigen::Map<const VecX>(sim.mass_.valuePtr(), sim.mass_.nonZeros());
+    }
+    return true;
+  }
+};
+
 bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
   const IntegratorParameters& p = options_.integrator;
-  const Scalar cm = 1 / (p.beta * h * h), cv = p.gamma / (p.beta * h), w = 1 + p.alpha;
-  const VecX un = u_, vn = v_, an = a_, fn = forces_;
-  const LoadState loads = loads_at(time_ + h);
-  auto kinematics = [&](const VecX& x, VecX& acc, VecX& vel) {
-    acc = cm * (x - un - h * vn) - (0.5 / p.beta - 1) * an;
-    vel = vn + h * ((1 - p.gamma) * an + p.gamma * acc);
-  };
-  VecX acc, vel, fric, g;
-  // Newton's system; it keeps G, f_C and the strain energy of its last evaluation,
-  // which is the accepted state when Newton converges.
-  struct System {
-    std::function<bool(const VecX&, VecX&, SparseMatrix*)> fn;
-    bool evaluate(const VecX& x, VecX& r, SparseMatrix* k) { return fn(x, r, k); }
-  } system{[&](const VecX& x, VecX& r, SparseMatrix* k) {
-    kinematics(x, acc, vel);
-    if (!evaluate(x, vel, acc, loads, r, k, w, cv, &fric)) return false;
-    g = r;
-    r = w * g + mass_ * acc - p.alpha * fn;
-    if (k) Eigen::Map<VecX>(k->valuePtr(), k->nonZeros()) += cm * Eigen::Map<const VecX>(mass_.valuePtr(), mass_.nonZeros());
-    return true;
-  }};
+  NewmarkSystem system{*this, h, 1 / (p.beta * h * h), p.gamma / (p.beta * h), 1 + p.alpha};
+  loads_at(time_ + h, step_loads_);
   // Constant-velocity predictor: the constant-acceleration one can invert elements
   // when the start carries large accelerations (a released, non-equilibrium shape).
-  VecX x = un + h * vn;
-  const Scalar f_ext_norm = model_->free_from_displacement(f_ext_).norm();
-  const Scalar reference = std::max({(mass_ * an).norm(), f_ext_norm, (fn + friction_).norm() + f_ext_norm, 1e-300});
+  x_ = u_ + h * v_;
+  Scalar f_ext_squared = 0;
+  for (Index dof : model_->dofs().free_to_global()) f_ext_squared += f_ext_.data()[dof] * f_ext_.data()[dof];
+  const Scalar f_ext_norm = std::sqrt(f_ext_squared);
+  work_.noalias() = mass_entries_ * a_;
+  const Scalar reference = std::max({work_.norm(), f_ext_norm, (forces_ + friction_).norm() + f_ext_norm, 1e-300});
   // The last step's factorization is reused only if the step size alone leaves its mass
   // term M/(βh²) within the reuse contraction: soft, mass-dominated modes would otherwise
   // converge no faster than that change.
   const bool reusable = factor_step_ > 0 &&
                         std::abs(factor_step_ * factor_step_ / (h * h) - 1) <= options_.newton.reuse_contraction;
-  report = newton_solve(system, x, tangent_, *solver_, reference, options_.newton, reusable);
+  newton_solve(system, x_, tangent_, *solver_, reference, options_.newton, reusable, report, newton_work_);
   if (report.factorizations > 0) factor_step_ = h;
   if (!report.converged) return false;
-  kinematics(x, acc, vel);
-  accept(x, vel, acc, g, fric, loads);
+  system.kinematics(x_);
+  accept(x_, vel_, acc_, g_, fric_, step_loads_);
   return true;
 }
 
@@ -281,7 +298,7 @@ bool Simulation::incremental_step(Scalar h, NewtonReport& report) {
   }
   const VecX residual = mass_ * acc0 + ghat + c_dv0;
   VecX du(un.size());
-  report = NewtonReport{};
+  report.reset();
   const auto start = Clock::now();
   solver_->factorize(tangent_);
   report.factorization_seconds = seconds_since(start);
@@ -304,13 +321,20 @@ bool Simulation::incremental_step(Scalar h, NewtonReport& report) {
 
 void Simulation::accept(const VecX& u, const VecX& v, const VecX& a, const VecX& forces, const VecX& friction,
                         const LoadState& loads) {
-  const VecX du = u - u_;
-  const NodeArray f_ext = model_->external_forces(model_->displacement_from_free(u, loads), loads);
-  const LoadState none;
-  const NodeArray du_full = model_->displacement_from_free(du, none);
-  // Trapezoidal work of the external and friction forces over the step.
-  energy_.external_work += 0.5 * dot_full(f_ext_ + f_ext, du_full);
-  energy_.friction_dissipation -= 0.5 * (friction_ + friction).dot(du);
+  model_->displacement_from_free(u, loads, u_full_);
+  model_->external_forces(u_full_, loads, buffers_);
+  const NodeArray& f_ext = buffers_.external_forces;
+  // Trapezoidal work of the external and friction forces over the step (du is zero on
+  // the constrained DOFs).
+  const std::vector<Index>& global = model_->dofs().free_to_global();
+  Scalar external = 0, friction_work = 0;
+  for (Index k = 0; k < u.size(); ++k) {
+    const Scalar du = u[k] - u_[k];
+    external += (f_ext_.data()[global[k]] + f_ext.data()[global[k]]) * du;
+    friction_work += (friction_[k] + friction[k]) * du;
+  }
+  energy_.external_work += 0.5 * external;
+  energy_.friction_dissipation -= 0.5 * friction_work;
   u_ = u;
   v_ = v;
   a_ = a;
@@ -318,7 +342,8 @@ void Simulation::accept(const VecX& u, const VecX& v, const VecX& a, const VecX&
   friction_ = friction;
   f_ext_ = f_ext;
   if (contact_ && plane_->normal_pressure == NormalPressure::reaction) update_reaction_normal(u_, a_, loads);
-  energy_.kinetic = 0.5 * v_.dot(mass_ * v_);
+  work_.noalias() = mass_entries_ * v_;
+  energy_.kinetic = 0.5 * v_.dot(work_);
   energy_.strain = strain_energy_;
   energy_.numerical = energy_.external_work - energy_.friction_dissipation -
                       (energy_.kinetic + energy_.strain - initial_.kinetic - initial_.strain);
@@ -336,10 +361,8 @@ void Simulation::advance(Scalar t_end) {
     // one that would leave a sliver in two.
     if (remaining - h <= 1e-9 * h) h = remaining;
     else if (remaining - h < 0.1 * h) h = 0.5 * remaining;
-    const VecX u0 = u_, v0 = v_, a0 = a_, f0 = forces_, fr0 = friction_, d0 = drift_;
-    const NodeArray e0 = f_ext_;
-    const Energies en0 = energy_;
-    NewtonReport report;
+    // A step that fails leaves the state as it was: nothing to save and restore.
+    NewtonReport& report = report_;
     bool ok = false;
     try {
       ok = options_.integrator.scheme == TimeScheme::newmark ? newmark_step(h, report) : incremental_step(h, report);
@@ -357,7 +380,6 @@ void Simulation::advance(Scalar t_end) {
       if (h >= dt_ && report.iterations <= options_.easy_iterations) dt_ = std::min(dt_ * options_.growth, options_.dt);
       continue;
     }
-    u_ = u0, v_ = v0, a_ = a0, forces_ = f0, friction_ = fr0, drift_ = d0, f_ext_ = e0, energy_ = en0;
     history = report.residual_norms;
     dt_ = 0.5 * h;
     if (dt_ < options_.dt_min) {

@@ -133,7 +133,9 @@ public:
   void restore(const SimulationState& state);
 
 private:
+  struct NewmarkSystem;
   LoadState loads_at(Scalar t) const;
+  void loads_at(Scalar t, LoadState& loads) const;
   bool evaluate(const VecX& u, const VecX& v, const VecX& acc, const LoadState& loads, VecX& residual,
                 SparseMatrix* tangent, Scalar tangent_scale, Scalar velocity_scale, VecX* friction_force);
   bool newmark_step(Scalar dt, NewtonReport& report);
@@ -168,6 +170,15 @@ private:
   std::vector<StepRecord> steps_;
   RunTimings timings_;
   Scalar factor_step_ = 0;  // step size of the tangent solver_ holds factored (0: none), for reuse
+
+  // Workspaces of the step loop, sized once, so that a step allocates nothing.
+  SparseMatrix mass_entries_;  // mass_ without the pattern's structural zeros (2/3 of it), for products
+  LoadState step_loads_;
+  EvaluationBuffers buffers_;
+  NodeArray u_full_;
+  VecX x_, acc_, vel_, fric_, g_, work_;
+  NewtonWorkspace newton_work_;
+  NewtonReport report_;
   std::vector<Scalar> last_normal_;  // N_a used at the last evaluation
   std::vector<Mat2> last_damping_;   // −∂f_C/∂v per contact point at the last evaluation
 };

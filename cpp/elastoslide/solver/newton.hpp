@@ -52,6 +52,20 @@ struct NewtonReport {
   double factorization_seconds = 0;    ///< wall time in LinearSolver::factorize [s]
   double solve_seconds = 0;            ///< wall time in LinearSolver::solve [s]
   std::string failure;                 ///< why it did not converge (empty if it did)
+  /// Back to a fresh report, keeping the vectors' storage.
+  void reset() {
+    converged = false;
+    iterations = backtracks = factorizations = rejected_reuses = 0;
+    residual_norms.clear();
+    energy_norms.clear();
+    factorization_seconds = solve_seconds = 0;
+    failure.clear();
+  }
+};
+
+/// Newton's vectors, kept by a caller that solves repeatedly so that no solve allocates.
+struct NewtonWorkspace {
+  VecX r, dx, trial, r_trial;
 };
 
 /// Solves residual(x) = 0 from the initial guess `x` (updated in place). `tangent`
@@ -61,19 +75,22 @@ struct NewtonReport {
 ///
 /// The tangent is assembled only where a factorization needs it: line-search trials and
 /// the iterates that end the solve evaluate the residual alone.
+/// Into `report` (reset first), with the vectors of `work`: no allocation once these are
+/// sized, unless the solve fails (the failure message).
 template <class System>
-NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& solver,
-                          Scalar reference_force, const NewtonOptions& options, bool factor_of_system = false) {
+void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& solver, Scalar reference_force,
+                  const NewtonOptions& options, bool factor_of_system, NewtonReport& report, NewtonWorkspace& work) {
   using Clock = std::chrono::steady_clock;
-  NewtonReport report;
-  VecX r(x.size()), dx(x.size()), trial(x.size()), r_trial(x.size());
+  report.reset();
+  VecX &r = work.r, &dx = work.dx, &trial = work.trial, &r_trial = work.r_trial;
+  for (VecX* v : {&r, &dx, &trial, &r_trial}) v->resize(x.size());
   // Without reuse every iteration factors the tangent at its iterate: assemble it with the
   // first residual. With a reusable factor the first iteration tries that one first.
   bool have_factor = options.reuse_factorization && factor_of_system;
   bool tangent_at_x = !have_factor;
   if (!system.evaluate(x, r, tangent_at_x ? &tangent : nullptr)) {
     report.failure = "the initial state is inadmissible (an element with det F <= 0)";
-    return report;
+    return;
   }
   const Scalar tolerance = options.residual_tolerance * std::max(reference_force, r.norm());
   Scalar energy0 = 0;
@@ -82,17 +99,17 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
     report.residual_norms.push_back(norm);
     if (!std::isfinite(norm)) {
       report.failure = "the residual is not finite";
-      return report;
+      return;
     }
     if (norm <= tolerance) break;
     if (report.iterations >= options.max_iterations) {
       report.failure = "no convergence in " + std::to_string(options.max_iterations) + " iterations";
-      return report;
+      return;
     }
     const bool fresh = !have_factor;  // a Newton direction, from the tangent at x
     if (fresh && !tangent_at_x && !system.evaluate(x, r, &tangent)) {
       report.failure = "the iterate became inadmissible";  // not reached: x was admissible
-      return report;
+      return;
     }
     const auto start = Clock::now();
     if (fresh) {
@@ -101,7 +118,8 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
       have_factor = true;
     }
     const auto factored = Clock::now();
-    solver.solve(-r, dx);
+    solver.solve(r, dx);
+    dx = -dx;
     report.factorization_seconds += std::chrono::duration<double>(factored - start).count();
     report.solve_seconds += std::chrono::duration<double>(Clock::now() - factored).count();
     tangent_at_x = false;
@@ -116,7 +134,7 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
       x += dx;
       if (!system.evaluate(x, r, nullptr)) {
         report.failure = "the last correction made an element inadmissible";
-        return report;
+        return;
       }
       report.residual_norms.push_back(r.norm());
       break;
@@ -162,7 +180,7 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
     }
     if (!accepted) {
       report.failure = "the line search found no admissible step (every trial inverts an element)";
-      return report;
+      return;
     }
     x = trial;
     r = r_trial;
@@ -176,6 +194,15 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
   for (double v : report.residual_norms) std::fprintf(stderr, " %.2e", v);
   std::fprintf(stderr, "\n");
 #endif
+}
+
+/// As above, returning the report, with temporary vectors.
+template <class System>
+NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& solver,
+                          Scalar reference_force, const NewtonOptions& options) {
+  NewtonReport report;
+  NewtonWorkspace work;
+  newton_solve(system, x, tangent, solver, reference_force, options, false, report, work);
   return report;
 }
 
