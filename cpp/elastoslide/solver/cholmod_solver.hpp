@@ -1,6 +1,6 @@
 #pragma once
 /// @file cholmod_solver.hpp
-/// Supernodal sparse Cholesky (LLᵀ) through SuiteSparse CHOLMOD, for symmetric positive
+/// Sparse Cholesky (LLᵀ, supernodal or simplicial) through SuiteSparse CHOLMOD, for symmetric positive
 /// definite matrices (mass-dominated Newmark tangents, static stiffness with supports).
 
 #include <cholmod.h>
@@ -29,8 +29,8 @@ private:
 /// stype = 1, so only the upper triangle (row ≤ column) is read; the lower one is ignored
 /// and need not be exactly symmetric. Ordering: AMD or METIS, as CHOLMOD chooses.
 /// analyze() runs cholmod_analyze once; factorize() only the numeric cholmod_factorize;
-/// solve() uses cholmod_solve2 with persistent workspaces, so it does not allocate after
-/// the first call. Not copyable (owns the cholmod_common and the factor).
+/// solve() uses cholmod_solve2 with persistent workspaces (supernodal factors) or its own
+/// triangular solves (simplicial ones), so it does not allocate after the first call. Not copyable (owns the cholmod_common and the factor).
 class CholmodSolver final : public LinearSolver {
 public:
   CholmodSolver();
@@ -59,12 +59,14 @@ private:
 
   cholmod_sparse view(const SparseMatrix& a) const;
   [[noreturn]] void fail(const char* call) const;
+  void solve_simplicial(const VecX& b, VecX& x);
 
   Common common_;
   cholmod_factor* factor_ = nullptr;
   cholmod_dense* x_ = nullptr;  // solution, reused by cholmod_solve2
   cholmod_dense* y_ = nullptr;  // workspace
   cholmod_dense* e_ = nullptr;  // workspace
+  VecX permuted_;               // workspace of solve_simplicial()
   Index n_ = 0;
   Index nonzeros_ = 0;  // of the analyzed pattern (both triangles)
   Index factor_nonzeros_ = 0;
