@@ -377,7 +377,11 @@ void Simulation::advance(Scalar t_end) {
     if (ok) {
       time_ += h;
       steps_.push_back({time_, h, report.iterations});
-      if (h >= dt_ && report.iterations <= options_.easy_iterations) dt_ = std::min(dt_ * options_.growth, options_.dt);
+      // With factor reuse, corrections are cheap and many: a step that needed at most one
+      // new factorization (its tangent barely changed) is easy too.
+      const bool easy = report.iterations <= options_.easy_iterations ||
+                        (options_.newton.reuse_factorization && report.factorizations <= 1);
+      if (h >= dt_ && easy) dt_ = std::min(dt_ * options_.growth, options_.dt);
       continue;
     }
     history = report.residual_norms;

@@ -59,7 +59,9 @@ struct SimulationOptions {
   Scalar first_step = 1e-3;
   Scalar dt_min = 1e-9;     ///< a step cut below this is a SolverError [s]
   Scalar growth = 1.5;      ///< step growth after an easy step
-  int easy_iterations = 4;  ///< Newton iterations at most for a step to count as easy
+  /// Newton iterations at most for a step to count as easy; with factor reuse a step
+  /// that needed at most one factorization counts as easy too.
+  int easy_iterations = 4;
   LinearSolverKind linear_solver = LinearSolverKind::automatic;
 };
 

@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -189,11 +188,6 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
     have_factor = options.reuse_factorization && alpha == 1;
   }
   report.converged = true;
-#ifdef ELASTOSLIDE_NEWTON_TRACE
-  std::fprintf(stderr, "NT it=%d fac=%d rej=%d tol=%.3e :", report.iterations, report.factorizations, report.rejected_reuses, tolerance);
-  for (double v : report.residual_norms) std::fprintf(stderr, " %.2e", v);
-  std::fprintf(stderr, "\n");
-#endif
 }
 
 /// As above, returning the report, with temporary vectors.
