@@ -38,6 +38,12 @@ struct NewtonOptions {
   /// does not lower ‖r‖ is discarded and the tangent refactored.
   bool reuse_factorization = false;
   Scalar reuse_contraction = 0.25;
+  /// With reuse: Anderson acceleration of the corrections made with a reused factor over
+  /// this many previous ones (0: plain modified Newton). The corrections x ↦ x − P⁻¹r(x)
+  /// of one factor P form a fixed-point map; mixing the last few (a secant model of the
+  /// change of the tangent since P, like GMRES on the linear part) restores fast
+  /// convergence where the friction terms have moved away from P.
+  int reuse_acceleration_depth = 5;
 };
 
 struct NewtonReport {
@@ -64,7 +70,11 @@ struct NewtonReport {
 
 /// Newton's vectors, kept by a caller that solves repeatedly so that no solve allocates.
 struct NewtonWorkspace {
-  VecX r, dx, trial, r_trial;
+  VecX r, dx, trial, r_trial, step;
+  // Anderson acceleration: the previous iterate and correction, and the differences of
+  // the last ones (columns, a circular buffer of reuse_acceleration_depth).
+  VecX x_previous, dx_previous;
+  Eigen::MatrixXd x_differences, dx_differences;
 };
 
 /// Solves residual(x) = 0 from the initial guess `x` (updated in place). `tangent`
@@ -81,8 +91,13 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
                   const NewtonOptions& options, bool factor_of_system, NewtonReport& report, NewtonWorkspace& work) {
   using Clock = std::chrono::steady_clock;
   report.reset();
-  VecX &r = work.r, &dx = work.dx, &trial = work.trial, &r_trial = work.r_trial;
-  for (VecX* v : {&r, &dx, &trial, &r_trial}) v->resize(x.size());
+  VecX &r = work.r, &dx = work.dx, &trial = work.trial, &r_trial = work.r_trial, &step = work.step;
+  for (VecX* v : {&r, &dx, &trial, &r_trial, &step, &work.x_previous, &work.dx_previous}) v->resize(x.size());
+  const int depth = options.reuse_factorization ? std::clamp(options.reuse_acceleration_depth, 0, 8) : 0;
+  work.x_differences.resize(x.size(), depth);
+  work.dx_differences.resize(x.size(), depth);
+  int stored = 0, next_column = 0;  // Anderson history of the current factor
+  bool have_previous = false;
   // Without reuse every iteration factors the tangent at its iterate: assemble it with the
   // first residual. With a reusable factor the first iteration tries that one first.
   bool have_factor = options.reuse_factorization && factor_of_system;
@@ -115,6 +130,8 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
       solver.factorize(tangent);
       ++report.factorizations;
       have_factor = true;
+      stored = 0;  // a new fixed-point map
+      have_previous = false;
     }
     const auto factored = Clock::now();
     solver.solve(r, dx);
@@ -138,10 +155,36 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
       report.residual_norms.push_back(r.norm());
       break;
     }
+    step = dx;
+    if (depth > 0) {
+      if (have_previous) {
+        work.x_differences.col(next_column) = x - work.x_previous;
+        work.dx_differences.col(next_column) = dx - work.dx_previous;
+        next_column = (next_column + 1) % depth;
+        stored = std::min(stored + 1, depth);
+      }
+      work.x_previous = x;
+      work.dx_previous = dx;
+      have_previous = true;
+      if (!fresh && stored > 0) {
+        // γ = argmin ‖Δx − D γ‖ (D: the correction differences), by the normal equations
+        // (fixed-size storage: no allocation); step = Δx − (X + D) γ.
+        Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8> normal(stored, stored);
+        Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 8, 1> rhs(stored);
+        for (int i = 0; i < stored; ++i) {
+          rhs[i] = work.dx_differences.col(i).dot(dx);
+          for (int j = 0; j <= i; ++j) normal(i, j) = normal(j, i) = work.dx_differences.col(i).dot(work.dx_differences.col(j));
+        }
+        normal.diagonal().array() += 1e-14 * normal.trace();
+        const Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 8, 1> gamma = normal.ldlt().solve(rhs);
+        for (int i = 0; i < stored; ++i)
+          step -= gamma[i] * (work.x_differences.col(i) + work.dx_differences.col(i));
+      }
+    }
     if (!fresh) {
       // Modified Newton step with a factor of an earlier tangent: kept if it lowers ‖r‖;
       // the factor is kept while each such step contracts ‖r‖ by reuse_contraction.
-      trial = x + dx;
+      trial = x + step;
       const bool admissible = system.evaluate(trial, r_trial, nullptr) && std::isfinite(r_trial.squaredNorm());
       const Scalar trial_norm = admissible ? r_trial.norm() : norm;
       if (!admissible || trial_norm > options.reuse_contraction * norm) have_factor = false;
@@ -152,6 +195,7 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
         ++report.rejected_reuses;
         if (report.iterations == 1) energy0 = 0;  // the energy scale comes from a kept correction
       }
+      if (!have_factor) stored = 0, have_previous = false;
       continue;
     }
     // A full step that lowers ‖r‖ is kept. Otherwise, a line search on the slope
