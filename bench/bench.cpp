@@ -184,31 +184,38 @@ struct Divisions {
 // ---------------------------------------------------------------------------------------
 // 1. Kernel throughput
 
-// Flops of one add_integration_point() call with the tangent, counted from the code
-// (1 FMA = 2 flops; transcendental calls not counted):
+// Flops of one integration point with the tangent (hex8_detail::add_law_point), counted
+// from the code (1 FMA = 2 flops; transcendental calls not counted):
 //   H = uᵀ∇N            3×3 entries × 8 FMA                     72 FMA    144
 //   F = I + H, det F    3 adds; cofactor expansion 9 mul + 5 add              17
 //   E = ½(H + Hᵀ + HᵀH) HᵀH 27 FMA; 2×9 adds; 9 mul                         81
-//   w, energy           scale·dvol; energy += w·W                             3
-//   P = F S             27 FMA                                               54
+//   energy              energy += w·W                                         2
+//   P = w F S           9 mul; 27 FMA                                        63
 //   f_a = ∇N Pᵀ         8×3 entries × 3 FMA                     72 FMA    144
-//   force += w f_a      24 FMA                                               48
-//   B (6×24)            24 columns × (3 mul + 3 × (2 mul + 1 add))          288
+//   force += f_a        24 adds                                              24
+//   Bᵀ (24×6)           24 rows × (3 mul + 3 × (2 mul + 1 add))             288
 //   w ℂ                 36 mul                                               36
-//   ℂB                  6×24 entries × 6 FMA                   864 FMA   1728
-//   K += Bᵀ(ℂB)         24×24 entries × 6 FMA                 3456 FMA   6912
-//   geometric term      w∇N 24; (w∇N)S 8×3×3 FMA; (·)∇Nᵀ 8×8×3 FMA;
-//                       K_aibi += g_ab on 8×8×3 diagonal entries        24+144+384+192 = 744
-//   sum, material-independent                                         10199
+//   (ℂB)ᵀ = Bᵀ(wℂ)      24×6 entries × 6 FMA                   864 FMA   1728
+//   K += Bᵀ(ℂB), upper  48 slabs (8 rows × 1 column) × 6 FMA × 8 rows   2304 FMA   4608
+//   geometric, upper    w S 9; ∇N(wS) 72 FMA; 36 dots of 3 (5 flops); 36×3 adds  441
+//   sum, material-independent                                          7576
 // plus the law's stress_tangent() and energy():
 //   St. Venant–Kirchhoff: S = λ tr E I + 2μE and ℂ diagonal 19, W 24        43
 //   Neo-Hookean: det C − 1 twice 2×47; C⁻¹ (2E + I, cofactor inverse) 54;
 //                S = μC⁻¹(2E) + λ ln J C⁻¹ 91; μ − λ ln J 2; ℂ 21 entries × 7 147;
 //                W 9; the ½ of ln J twice 2 (log1p itself not counted)       399
-// The tangent products ℂB and Bᵀ(ℂB) are 85 % of the count.
-constexpr double point_flops_common = 10199;
+// Per element: plain 8 points; stabilized 9 points (the mean-strain point once, with
+// S − φS_s and ℂ − φℂ_s: 18 + 72 + 3 flops more) and 10 law evaluations. The upper
+// tangent slabs are 61 % of the count; the lower triangle is mirrored, not computed.
+constexpr double point_flops_common = 7576;
 constexpr double point_flops_svk = 43;
 constexpr double point_flops_neo_hookean = 399;
+constexpr double stabilized_fusion_flops = 93;
+
+double element_flops(bool plain, double law_flops) {
+  return plain ? 8 * (point_flops_common + law_flops)
+               : 9 * point_flops_common + 10 * law_flops + stabilized_fusion_flops;
+}
 
 // The distorted element and finite deformation of tests/cpp/test_hex8_kernel.cpp.
 Mat83 distorted_element() {
@@ -239,7 +246,7 @@ struct KernelResult {
 /// Elements/s of one element kernel: an untimed warm-up, then `trials` timed trials of at
 /// least `min_seconds` each; the fastest trial is reported (the others show the noise).
 template <class Law>
-KernelResult time_kernel(ElementTechnology tech, const Law& law, const char* material, double flops_per_point,
+KernelResult time_kernel(ElementTechnology tech, const Law& law, const char* material, double law_flops,
                          double min_seconds, int trials) {
   const Mat83 x = distorted_element();
   const hex8::Geometry geo = hex8::geometry(x);
@@ -251,8 +258,8 @@ KernelResult time_kernel(ElementTechnology tech, const Law& law, const char* mat
   KernelResult out;
   out.element = plain ? "plain" : "stabilized";
   out.material = material;
-  out.points_per_element = plain ? 8 : 10;
-  out.flops_per_element = out.points_per_element * flops_per_point;
+  out.points_per_element = plain ? 8 : 10;  // the mean-strain point counts for its two terms
+  out.flops_per_element = element_flops(plain, law_flops);
   bool ok = true;
   auto trial = [&](double seconds, long long& evaluations) {
     constexpr int batch = 64;
@@ -307,10 +314,9 @@ void kernel_section(Json& json, bool quick) {
   const int trials = 3;
   std::vector<KernelResult> cases;
   for (ElementTechnology tech : {ElementTechnology::plain, ElementTechnology::stabilized}) {
-    cases.push_back(time_kernel(tech, StVenantKirchhoff(paper), "st_venant_kirchhoff",
-                                point_flops_common + point_flops_svk, min_seconds, trials));
-    cases.push_back(time_kernel(tech, NeoHookean(paper), "neo_hookean", point_flops_common + point_flops_neo_hookean,
-                                min_seconds, trials));
+    cases.push_back(time_kernel(tech, StVenantKirchhoff(paper), "st_venant_kirchhoff", point_flops_svk, min_seconds,
+                                trials));
+    cases.push_back(time_kernel(tech, NeoHookean(paper), "neo_hookean", point_flops_neo_hookean, min_seconds, trials));
   }
   const double gemm = dense_gemm_gflops();
   json.begin_object("kernel");
@@ -468,15 +474,18 @@ void assembly_and_cholmod_sections(Json& json, bool quick) {
 // 4./5. Whole dynamic runs (scenario B1)
 
 constexpr double sample_interval = 0.01;  // [s] CoM sampling (as output_interval = 0.01 would)
+// B1's step policy: the default SimulationOptions but a largest step of 2 ms, the largest
+// whose CoM history stays within 1 % of the dt-converged one (B1_dt_check measures it).
+constexpr double b1_dt = 2e-3;
 
 struct RunResult {
   Divisions mesh;
   Index dofs = 0;
-  double t_end = 0, dt = 0, setup_seconds = 0, run_seconds = 0;
+  double t_end = 0, dt = 0, timed_from = 0, setup_seconds = 0, run_seconds = 0;
   std::size_t steps = 0;
   long long iterations = 0;
   double min_step = 0, max_step = 0;
-  RunTimings timings;
+  RunTimings timings;  // of the timed part
   Vec3 com_start = Vec3::Zero(), com_end = Vec3::Zero();
   std::vector<Vec3> com_samples;  // at k · sample_interval
   double max_excursion() const {
@@ -490,13 +499,29 @@ Program table(std::vector<Scalar> t, std::vector<Scalar> v) {
   return std::make_shared<PiecewiseLinear>(std::move(t), std::move(v));
 }
 
+RunTimings since(const RunTimings& now, const RunTimings& before) {
+  RunTimings d;
+  d.total_seconds = now.total_seconds - before.total_seconds;
+  d.assembly_seconds = now.assembly_seconds - before.assembly_seconds;
+  d.factorization_seconds = now.factorization_seconds - before.factorization_seconds;
+  d.solve_seconds = now.solve_seconds - before.solve_seconds;
+  d.residual_evaluations = now.residual_evaluations - before.residual_evaluations;
+  d.tangent_evaluations = now.tangent_evaluations - before.tangent_evaluations;
+  d.factorizations = now.factorizations - before.factorizations;
+  d.solves = now.solves - before.solves;
+  return d;
+}
+
 /// B1: the paper's beam on the rough plane (μ = 1, ε = 1e-4 m/s, weight), g = 9.81, end
 /// couples M_tail = −M_head = −2e-3 sin(2πt/0.5) N·m, default options except `dt`.
-RunResult run_b1(const Divisions& d, double t_end, double dt) {
+/// Steps to `timed_from` untimed, then to t_end timed (wall, steps, split of that part);
+/// the CoM is sampled every sample_interval throughout.
+RunResult run_b1(const Divisions& d, double t_end, double dt, double timed_from = 0) {
   RunResult out;
   out.mesh = d;
   out.t_end = t_end;
   out.dt = dt;
+  out.timed_from = timed_from;
   const auto start = Clock::now();
   const HexMesh mesh = make_beam_mesh(beam_length, beam_width, beam_height, d.nz, d.nx, d.ny);
   DynamicLoads loads;
@@ -517,30 +542,39 @@ RunResult run_b1(const Divisions& d, double t_end, double dt) {
   out.setup_seconds = seconds_since(start);
   out.dofs = sim.model().dofs().num_free();
   out.com_start = sim.snapshot().com;
-  const auto run_start = Clock::now();
   const int samples = static_cast<int>(std::lround(t_end / sample_interval));
-  for (int k = 1; k <= samples; ++k) {
-    sim.advance(std::min(t_end, k * sample_interval));
-    out.com_samples.push_back(sim.snapshot().com);
-  }
-  sim.advance(t_end);
+  auto advance_to = [&](double until) {
+    for (int k = static_cast<int>(out.com_samples.size()) + 1; k <= samples && k * sample_interval <= until + 1e-12;
+         ++k) {
+      sim.advance(k * sample_interval);
+      out.com_samples.push_back(sim.snapshot().com);
+    }
+    sim.advance(until);
+  };
+  advance_to(timed_from);
+  const std::size_t steps_before = sim.steps().size();
+  const RunTimings before = sim.timings();
+  const auto run_start = Clock::now();
+  advance_to(t_end);
   out.run_seconds = seconds_since(run_start);
+  out.timings = since(sim.timings(), before);
   out.com_end = sim.snapshot().com;
-  out.timings = sim.timings();
-  out.steps = sim.steps().size();
+  out.steps = sim.steps().size() - steps_before;
   out.min_step = std::numeric_limits<double>::infinity();
-  for (const StepRecord& s : sim.steps()) {
+  for (std::size_t k = steps_before; k < sim.steps().size(); ++k) {
+    const StepRecord& s = sim.steps()[k];
     out.iterations += s.iterations;
     out.min_step = std::min(out.min_step, s.dt);
     out.max_step = std::max(out.max_step, s.dt);
   }
-  std::cerr << "[bench] B1 " << d.name() << " dt " << dt << " to " << t_end << " s: " << out.run_seconds << " s, "
-            << out.steps << " steps, " << out.iterations << " Newton iterations\n";
+  std::cerr << "[bench] B1 " << d.name() << " dt " << dt << " from " << timed_from << " to " << t_end << " s: "
+            << out.run_seconds << " s, " << out.steps << " steps, " << out.iterations << " Newton iterations\n";
   return out;
 }
 
 void write_run(Json& json, const RunResult& r) {
   json.field("mesh", r.mesh.name()).field("dofs", r.dofs).field("t_end", r.t_end).field("dt", r.dt);
+  if (r.timed_from > 0) json.field("timed_from", r.timed_from);
   json.field("threads", omp_get_max_threads());
   json.field("setup_seconds", r.setup_seconds).field("wall_seconds", r.run_seconds);
   json.field("steps", r.steps).field("newton_iterations", r.iterations);
@@ -566,39 +600,82 @@ void write_run(Json& json, const RunResult& r) {
 constexpr const char* split_note =
     "time_split is Simulation::timings(): wall time inside advance() in Model::evaluate (assembly, with the "
     "friction terms), in the numeric factorizations and in the solves; other_seconds is the remainder (Newmark "
-    "vector work, energies, step control). wall_seconds also counts the snapshots between advance() calls.";
+    "vector work, energies, step control). wall_seconds also counts the snapshots between advance() calls. "
+    "Newton is modified Newton (SimulationOptions default): residual_evaluations are the cheap corrections, "
+    "tangent_evaluations and factorizations the refreshes of the factored tangent.";
+
+constexpr const char* b1_what =
+    "paper beam 0.1 x 0.005 x 0.005 m, SVK E = 1.7e8 Pa, nu = 0.48, rho = 1.7e3, stabilized; RoughPlane(mu = 1, "
+    "eps = 1e-4, weight), g = 9.81; M_tail = -M_head = -2e-3 sin(2 pi t / 0.5) N m (follower couples, "
+    "PiecewiseLinear, 200 samples on [0, 2]); default SimulationOptions except the largest step dt";
+
+/// Largest distance between the sampled CoM histories of two runs of one scenario [m].
+double com_history_difference(const RunResult& run, const RunResult& reference) {
+  double history = 0;
+  for (std::size_t k = 0; k < std::min(run.com_samples.size(), reference.com_samples.size()); ++k)
+    history = std::max(history, (run.com_samples[k] - reference.com_samples[k]).norm());
+  return history;
+}
+
+/// CoM of `run` against `reference`: the history difference relative to the reference's
+/// largest excursion, and the final distance relative to the reference's net travel.
+void write_com_comparison(Json& json, const RunResult& run, const RunResult& reference) {
+  const double history = com_history_difference(run, reference);
+  const double final_difference = (run.com_end - reference.com_end).norm();
+  const double travel = (reference.com_end - reference.com_start).norm();
+  json.field("max_history_difference", history);
+  json.field("history_relative_to_max_excursion", history / reference.max_excursion());
+  json.field("final_difference", final_difference).field("final_relative_to_travel", final_difference / travel);
+}
 
 void b1_sections(Json& json, bool quick, int threads) {
   omp_set_num_threads(threads);
   const Divisions b1_mesh{40, 2, 2};
-  const RunResult b1 = run_b1(b1_mesh, quick ? 0.05 : 2.0, 1e-3);
+  const RunResult b1 = run_b1(b1_mesh, quick ? 0.05 : 2.0, b1_dt);
   json.begin_object("B1");
-  json.field("what", "paper beam 0.1 x 0.005 x 0.005 m, SVK E = 1.7e8 Pa, nu = 0.48, rho = 1.7e3, stabilized; "
-                     "RoughPlane(mu = 1, eps = 1e-4, weight), g = 9.81; M_tail = -M_head = -2e-3 sin(2 pi t / 0.5) "
-                     "N m (follower couples, PiecewiseLinear, 200 samples on [0, 2]); default SimulationOptions");
+  json.field("what", b1_what);
   write_run(json, b1);
   json.field("wall_includes", "advance() in 0.01 s chunks with a snapshot after each; setup (model, static "
                               "equilibrium under the weight) is setup_seconds");
+  json.field("step_policy", "SimulationOptions defaults (first step dt/1000, growth x1.5, modified Newton with "
+                            "reuse_contraction 0.25) with dt = 2e-3 s; see B1_dt_check");
   json.field("notes", split_note);
   json.end_object();
   if (quick) return;
 
-  const RunResult fine = run_b1(b1_mesh, 2.0, 5e-4);
-  const double diff = (fine.com_end - b1.com_end).norm();
-  double history = 0;
-  for (std::size_t k = 0; k < std::min(fine.com_samples.size(), b1.com_samples.size()); ++k)
-    history = std::max(history, (fine.com_samples[k] - b1.com_samples[k]).norm());
+  // dt-convergence of the CoM: B1 at halving largest steps against a 8x finer reference.
+  const std::vector<double> steps{4e-3, 2e-3, 1e-3, 5e-4};
+  const double reference_dt = 2.5e-4;
+  std::vector<RunResult> runs;
+  for (double dt : steps) runs.push_back(dt == b1_dt ? b1 : run_b1(b1_mesh, 2.0, dt));
+  const RunResult reference = run_b1(b1_mesh, 2.0, reference_dt);
   json.begin_object("B1_dt_check");
-  json.field("what", "B1 with dt = 5e-4 s (growth as default), compared with B1 (dt = 1e-3 s)");
-  write_run(json, fine);
-  json.field("com_difference", diff);
-  json.field("relative_to_travel", diff / (b1.com_end - b1.com_start).norm());
-  json.field("max_history_difference", history);
-  json.field("history_relative_to_max_excursion", history / b1.max_excursion());
-  // The sine couples bend the beam back and forth: the net travel can be a small part of
-  // the excursion, so both measures are given.
-  json.field("dt_converged_1_percent_of_travel", diff <= 0.01 * (b1.com_end - b1.com_start).norm());
-  json.field("dt_converged_1_percent_of_excursion", history <= 0.01 * b1.max_excursion());
+  json.field("what", "B1 with the largest step dt halved from 4e-3 to 5e-4 s, each compared with a dt = 2.5e-4 s "
+                     "reference run (the dt-converged CoM); everything else as B1");
+  json.field("criterion", "history_relative_to_max_excursion <= 0.01: the CoM trajectory, sampled every 0.01 s, "
+                          "stays within 1 % of the reference's largest CoM excursion. The final CoM relative to "
+                          "the net travel is given too: the opposite couples bend the beam back and forth, the "
+                          "net travel is a tenth of the excursion, and that ratio is ill-conditioned.");
+  json.field("reference_dt", reference_dt).field("reference_wall_seconds", reference.run_seconds);
+  json.field("reference_steps", reference.steps);
+  json.field("reference_com_max_excursion", reference.max_excursion());
+  json.field("reference_com_travel", (reference.com_end - reference.com_start).norm());
+  json.field("b1_dt", b1_dt);
+  json.begin_array("runs");
+  double largest_within = 0;
+  for (const RunResult& r : runs) {
+    json.begin_object();
+    json.field("dt", r.dt).field("wall_seconds", r.run_seconds).field("steps", r.steps);
+    json.field("newton_iterations", r.iterations);
+    write_com_comparison(json, r, reference);
+    const bool within = com_history_difference(r, reference) <= 0.01 * reference.max_excursion();
+    if (within) largest_within = std::max(largest_within, r.dt);
+    json.field("within_1_percent", within);
+    json.end_object();
+  }
+  json.end_array();
+  json.field("largest_dt_within_1_percent", largest_within);
+  json.field("b1_within_1_percent", largest_within >= b1_dt);
   json.end_object();
 }
 
@@ -606,8 +683,62 @@ void b1_80x4x4_section(Json& json, int threads) {
   omp_set_num_threads(threads);
   const RunResult big = run_b1({80, 4, 4}, 0.1, 1e-3);
   json.begin_object("B1_80x4x4");
-  json.field("what", "B1 on the 80 x 4 x 4 mesh to t = 0.1 s");
+  json.field("what", "B1 on the 80 x 4 x 4 mesh to t = 0.1 s with dt = 1e-3 s (as before the factor reuse, to "
+                     "compare per-step costs)");
   write_run(json, big);
+  json.field("notes", split_note);
+  json.end_object();
+}
+
+/// Slope of the least-squares line through (log x, log y).
+double log_log_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  double mx = 0, my = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) mx += std::log(x[k]), my += std::log(y[k]);
+  mx /= x.size();
+  my /= y.size();
+  double sxy = 0, sxx = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    sxy += (std::log(x[k]) - mx) * (std::log(y[k]) - my);
+    sxx += (std::log(x[k]) - mx) * (std::log(x[k]) - mx);
+  }
+  return sxy / sxx;
+}
+
+void scaling_section(Json& json, bool quick, int threads) {
+  omp_set_num_threads(threads);
+  // B1's loading and step policy; the ramp of the first steps (dt/1000 growing x1.5) is
+  // stepped untimed, then 0.1 s (50 steps of 2 ms) is timed.
+  const std::vector<Divisions> meshes = quick ? std::vector<Divisions>{{10, 1, 1}, {20, 1, 1}}
+                                              : std::vector<Divisions>{{40, 2, 2}, {80, 2, 2}, {160, 2, 2}, {320, 2, 2}};
+  const double from = quick ? 0.01 : 0.05, until = quick ? 0.02 : 0.15;
+  std::vector<double> dofs, per_step;
+  json.begin_object("scaling");
+  json.field("what", "seconds per step of B1 refined along the length (divisions Z x 2 x 2), B1's step policy, "
+                     "timed from t = timed_from to t_end after an untimed start");
+  json.begin_array("cases");
+  for (const Divisions& d : meshes) {
+    const RunResult r = run_b1(d, until, b1_dt, from);
+    dofs.push_back(r.dofs);
+    per_step.push_back(r.run_seconds / r.steps);
+    json.begin_object();
+    write_run(json, r);
+    json.end_object();
+  }
+  json.end_array();
+  json.field("exponent", log_log_slope(dofs, per_step));
+  json.field("exponent_meaning", "least-squares slope of log(seconds per step) against log(DOFs); the target is "
+                                 "<= 1.15");
+  json.end_object();
+}
+
+void section_refinement_section(Json& json, int threads) {
+  omp_set_num_threads(threads);
+  // 160 x 8 x 8: the ramp to the full step is stepped untimed, then 5 steps of 2 ms timed.
+  const RunResult r = run_b1({160, 8, 8}, 0.016, b1_dt, 0.006);
+  json.begin_object("B1_160x8x8");
+  json.field("what", "B1 on the 160 x 8 x 8 mesh (section refined), B1's step policy: steps from t = timed_from "
+                     "to t_end timed after the untimed ramp");
+  write_run(json, r);
   json.field("notes", split_note);
   json.end_object();
 }
@@ -690,8 +821,9 @@ void machine_section(Json& json, const MachineLoad& start, double wall_seconds) 
 }
 
 constexpr const char* usage = "usage: elastoslide_bench [--quick] [--out FILE] [--only SECTION[,SECTION...]]\n"
-                              "sections: kernel, assembly (with cholmod), B1 (with B1_dt_check), B1_80x4x4";
-const std::vector<std::string> section_names{"kernel", "assembly", "B1", "B1_80x4x4"};
+                              "sections: kernel, assembly (with cholmod), B1 (with B1_dt_check), B1_80x4x4, "
+                              "scaling, B1_160x8x8";
+const std::vector<std::string> section_names{"kernel", "assembly", "B1", "B1_80x4x4", "scaling", "B1_160x8x8"};
 
 std::vector<std::string> split_list(const std::string& list) {
   std::vector<std::string> items;
@@ -741,6 +873,8 @@ int run(int argc, char** argv) {
   if (wanted("assembly")) assembly_and_cholmod_sections(json, quick);
   if (wanted("B1")) b1_sections(json, quick, default_threads);
   if (wanted("B1_80x4x4") && !quick) b1_80x4x4_section(json, default_threads);
+  if (wanted("scaling")) scaling_section(json, quick, default_threads);
+  if (wanted("B1_160x8x8") && !quick) section_refinement_section(json, default_threads);
   machine_section(json, load_at_start, seconds_since(start));
   json.end_object();
   const std::string text = json.str();

@@ -28,11 +28,12 @@ def positive(x):
 
 
 def test_sections_present(report):
-    for key in ("machine", "kernel", "assembly", "cholmod", "B1"):
+    for key in ("machine", "kernel", "assembly", "cholmod", "B1", "scaling"):
         assert key in report, key
     assert report["quick"] is True
     # Quick mode skips the long runs.
-    assert "B1_dt_check" not in report and "B1_80x4x4" not in report
+    for key in ("B1_dt_check", "B1_80x4x4", "B1_160x8x8"):
+        assert key not in report, key
 
 
 def test_machine(report):
@@ -82,3 +83,14 @@ def test_b1_run(report):
     assert math.isfinite(split["other_seconds"])
     assert split["tangent_evaluations"] >= 1 and split["factorizations"] >= 1
     assert split["solves"] == b1["newton_iterations"]
+
+
+def test_scaling(report):
+    scaling = report["scaling"]
+    cases = scaling["cases"]
+    assert [c["mesh"] for c in cases] == ["10x1x1", "20x1x1"]
+    assert cases[0]["dofs"] < cases[1]["dofs"]
+    for c in cases:
+        assert c["steps"] >= 1 and positive(c["seconds_per_step"])
+        assert c["timed_from"] > 0 and c["t_end"] > c["timed_from"]
+    assert math.isfinite(scaling["exponent"])
