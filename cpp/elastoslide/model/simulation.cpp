@@ -217,7 +217,6 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   energy_.strain = strain_energy_;
   initial_ = energy_;
   timings_ = RunTimings{};  // the account starts with the run
-  factor_step_ = 0;
 }
 
 // Newton's system of a Newmark/HHT step from the state (u_, v_, a_, forces_) over h:
@@ -353,6 +352,10 @@ void Simulation::advance(Scalar t_end) {
   require(std::isfinite(t_end), "the end time must be finite");
   if (u_.size() == 0 && model_->dofs().num_free() > 0) initialize(nullptr, nullptr);
   const auto start = Clock::now();
+  // Each advance() starts with a fresh factorization: the iterates then depend on the
+  // state alone, so a run restored from a state() (taken between advance() calls)
+  // continues exactly as the uninterrupted one.
+  factor_step_ = 0;
   std::vector<Scalar> history;
   while (time_ < t_end - 1e-12 * std::max(Scalar(1), std::abs(t_end))) {
     const Scalar remaining = t_end - time_;

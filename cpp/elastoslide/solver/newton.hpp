@@ -39,10 +39,10 @@ struct NewtonOptions {
   bool reuse_factorization = false;
   Scalar reuse_contraction = 0.25;
   /// With reuse: Anderson acceleration of the corrections made with a reused factor over
-  /// this many previous ones (0: plain modified Newton). The corrections x ↦ x − P⁻¹r(x)
-  /// of one factor P form a fixed-point map; mixing the last few (a secant model of the
-  /// change of the tangent since P, like GMRES on the linear part) restores fast
-  /// convergence where the friction terms have moved away from P.
+  /// this many previous ones (0: plain modified Newton; at most 8). The corrections
+  /// x ↦ x − P⁻¹r(x) of one factor P form a fixed-point map; mixing the last few (a
+  /// secant model of the change of the tangent since P, like GMRES on the linear part)
+  /// saves corrections where the friction terms have moved away from P (B1: 10 % fewer).
   int reuse_acceleration_depth = 5;
 };
 
