@@ -168,10 +168,11 @@ void Assembler::check_matrix(const SparseMatrix& matrix) const {
                     matrix.nonZeros() == pattern_.nonZeros() &&
                     std::equal(pattern_.outerIndexPtr(), pattern_.outerIndexPtr() + num_free_ + 1,
                                matrix.outerIndexPtr());
-  require(same, "Assembler::assemble: the matrix (" + std::to_string(matrix.rows()) + "×" +
-                    std::to_string(matrix.cols()) + ", " + std::to_string(matrix.nonZeros()) +
-                    " nonzeros) is not a compressed copy of pattern() (" + std::to_string(num_free_) + "×" +
-                    std::to_string(num_free_) + ", " + std::to_string(pattern_.nonZeros()) + " nonzeros)");
+  if (same) return;  // the message below is built only on failure: no allocation per assembly
+  throw InputError("Assembler::assemble: the matrix (" + std::to_string(matrix.rows()) + "×" +
+                   std::to_string(matrix.cols()) + ", " + std::to_string(matrix.nonZeros()) +
+                   " nonzeros) is not a compressed copy of pattern() (" + std::to_string(num_free_) + "×" +
+                   std::to_string(num_free_) + ", " + std::to_string(pattern_.nonZeros()) + " nonzeros)");
 }
 
 }  // namespace elastoslide

@@ -19,12 +19,14 @@ struct ElasticConstants {
 
   ElasticConstants(Scalar young_, Scalar poisson_, Scalar density_)
       : young(young_), poisson(poisson_), density(density_) {
-    require(std::isfinite(young) && young > 0,
-            "Young's modulus must be a finite positive number, got " + std::to_string(young));
-    require(std::isfinite(poisson) && poisson > -1 && poisson < 0.5,
-            "Poisson's ratio must lie in (-1, 0.5), got " + std::to_string(poisson));
-    require(std::isfinite(density) && density > 0,
-            "density must be a finite positive number, got " + std::to_string(density));
+    // Messages are built only on failure: the kernels construct constants at every
+    // assembly (the stabilization law), which must not allocate.
+    if (!(std::isfinite(young) && young > 0))
+      throw InputError("Young's modulus must be a finite positive number, got " + std::to_string(young));
+    if (!(std::isfinite(poisson) && poisson > -1 && poisson < 0.5))
+      throw InputError("Poisson's ratio must lie in (-1, 0.5), got " + std::to_string(poisson));
+    if (!(std::isfinite(density) && density > 0))
+      throw InputError("density must be a finite positive number, got " + std::to_string(density));
   }
   /// First Lamé parameter λ = Eν / ((1+ν)(1-2ν)) [Pa].
   Scalar lambda() const { return young * poisson / ((1 + poisson) * (1 - 2 * poisson)); }
