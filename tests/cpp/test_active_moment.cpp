@@ -164,6 +164,9 @@ FloatingRun floating_run(IntegratorParameters integrator) {
   SimulationOptions options;
   options.dt = 1e-3;
   options.integrator = integrator;
+  // Momentum is conserved by the converged step: solve it tightly (the default 1e-9
+  // relative residual leaves |L| at ~5e-8 of its scale).
+  options.newton.residual_tolerance = 1e-12;
   Simulation sim(mesh, StVenantKirchhoff(paper), ElementTechnology::stabilized, std::nullopt, loads, options);
   const NodeArray zero = NodeArray::Zero(mesh.num_nodes(), 3);
   sim.initialize(&zero, &zero);

@@ -52,94 +52,99 @@ Mat83 Model::element_displacement(const NodeArray& u, Index e) const {
   return ue;
 }
 
+// Messages are built only on failure: no allocation on the repeated path.
 void Model::check(const LoadState& loads) const {
-  require(loads.couple_moments.size() == couples_.size(),
-          "expected " + std::to_string(couples_.size()) + " couple moments, got " +
-              std::to_string(loads.couple_moments.size()));
-  require(loads.nodal_load_factors.empty() || loads.nodal_load_factors.size() == nodal_loads_.size(),
-          "expected " + std::to_string(nodal_loads_.size()) + " nodal load factors, got " +
-              std::to_string(loads.nodal_load_factors.size()));
-  require(loads.active_moments.empty() || loads.active_moments.size() == active_moments_.size(),
-          "expected " + std::to_string(active_moments_.size()) + " active moment samples, got " +
-              std::to_string(loads.active_moments.size()));
+  if (loads.couple_moments.size() != couples_.size())
+    throw InputError("expected " + std::to_string(couples_.size()) + " couple moments, got " +
+                     std::to_string(loads.couple_moments.size()));
+  if (!loads.nodal_load_factors.empty() && loads.nodal_load_factors.size() != nodal_loads_.size())
+    throw InputError("expected " + std::to_string(nodal_loads_.size()) + " nodal load factors, got " +
+                     std::to_string(loads.nodal_load_factors.size()));
+  if (!loads.active_moments.empty() && loads.active_moments.size() != active_moments_.size())
+    throw InputError("expected " + std::to_string(active_moments_.size()) + " active moment samples, got " +
+                     std::to_string(loads.active_moments.size()));
   for (std::size_t k = 0; k < loads.active_moments.size(); ++k)
-    require(loads.active_moments[k].size() == active_moments_[k].stations().size(),
-            "active moment " + std::to_string(k) + " needs " + std::to_string(active_moments_[k].stations().size()) +
-                " station values, got " + std::to_string(loads.active_moments[k].size()));
+    if (loads.active_moments[k].size() != active_moments_[k].stations().size())
+      throw InputError("active moment " + std::to_string(k) + " needs " +
+                       std::to_string(active_moments_[k].stations().size()) + " station values, got " +
+                       std::to_string(loads.active_moments[k].size()));
 }
 
-// Calls fn(e, result) for every element in parallel (colour by colour): the elastic
-// element plus the active moments' forces; false if any element is inadmissible.
+// Calls fn(element) with element(e, ElementOutput) evaluating element e, the elastic
+// element plus the active moments' forces (in parallel, colour by colour, when fn hands
+// it to the assembler); false if any is inadmissible.
 template <class Law, class Fn>
-bool Model::for_each_element_result(const Law& law, const NodeArray& u, const LoadState& loads, bool with_tangent,
-                                    Fn&& fn) const {
+bool Model::for_each_element_result(const Law& law, const NodeArray& u, const LoadState& loads, Fn&& fn) const {
   const Law stab = law.with_constants(stabilization_constants(law.constants()));
   std::atomic<bool> ok{true};
-  auto element = [&](Index e, ElementResult& r) {
+  auto element = [&](Index e, const ElementOutput& out) {
     const Mat83 ue = element_displacement(u, e);
     const bool good = technology_ == ElementTechnology::plain
-                          ? plain_element(law, geometry_[e], ue, with_tangent, r)
-                          : stabilized_element(law, stab, phi_[e], geometry_[e], ue, with_tangent, r);
+                          ? plain_element(law, geometry_[e], ue, out)
+                          : stabilized_element(law, stab, phi_[e], geometry_[e], ue, out);
     if (!good) ok.store(false, std::memory_order_relaxed);
     for (std::size_t k = 0; k < loads.active_moments.size(); ++k)
-      active_moments_[k].add_element(e, geometry_[e], ue, loads.active_moments[k], r.force,
-                                     with_tangent ? &r.tangent : nullptr);
+      active_moments_[k].add_element(e, geometry_[e], ue, loads.active_moments[k], out.force, out.tangent);
   };
   fn(element);
   return ok.load();
 }
 
 NodeArray Model::external_forces(const NodeArray& displacement, const LoadState& loads) const {
+  EvaluationBuffers buffers;
+  external_forces(displacement, loads, buffers);
+  return std::move(buffers.external_forces);
+}
+
+void Model::external_forces(const NodeArray& displacement, const LoadState& loads, EvaluationBuffers& buffers) const {
   check(loads);
-  NodeArray f = nodal_masses_ * loads.body_acceleration.transpose();
+  NodeArray& f = buffers.external_forces;
+  f.noalias() = nodal_masses_ * loads.body_acceleration.transpose();
   for (std::size_t k = 0; k < nodal_loads_.size(); ++k) {
     const Scalar factor = loads.nodal_load_factors.empty() ? 1.0 : loads.nodal_load_factors[k];
     for (Index n : nodal_loads_[k].nodes) f.row(n) += factor * nodal_loads_[k].force.transpose();
   }
   if (!couples_.empty()) {
-    const NodeArray x = mesh_.nodes + displacement;
-    for (std::size_t c = 0; c < couples_.size(); ++c) couples_[c].add_forces(x, loads.couple_moments[c], f);
+    buffers.positions = mesh_.nodes + displacement;
+    for (std::size_t c = 0; c < couples_.size(); ++c)
+      couples_[c].add_forces(buffers.positions, loads.couple_moments[c], f);
   }
-  return f;
 }
 
 Evaluation Model::evaluate(const NodeArray& displacement, const LoadState& loads, VecX& residual,
-                           SparseMatrix* tangent) const {
+                           SparseMatrix* tangent, EvaluationBuffers* buffers) const {
+  EvaluationBuffers local;
+  EvaluationBuffers& buf = buffers ? *buffers : local;
+  std::vector<Scalar>& energy = buf.element_energy;
+  energy.resize(mesh_.num_elements());
   Evaluation out;
   check(loads);
-  std::vector<Scalar> energy(mesh_.num_elements());
   out.admissible = std::visit(
       [&](const auto& law) {
-        return for_each_element_result(law, displacement, loads, tangent != nullptr, [&](auto&& element) {
-          auto fn = [&](Index e, Vec24& f, Mat24& k) {
-            ElementResult r;
-            element(e, r);
-            energy[e] = r.energy;
-            f = r.force;
-            k = r.tangent;
-          };
+        return for_each_element_result(law, displacement, loads, [&](auto&& element) {
+          // The kernels add into the assembler's zeroed element buffers.
           if (tangent)
-            assembler_.assemble(fn, *tangent, residual, true);
+            assembler_.assemble([&](Index e, Vec24& f, Mat24& k) { element(e, ElementOutput(energy[e] = 0, f, &k)); },
+                                *tangent, residual, true);
           else
-            assembler_.assemble_vector([&](Index e, Vec24& f) {
-              Mat24 unused;
-              fn(e, f, unused);
-            }, residual);
+            assembler_.assemble_vector([&](Index e, Vec24& f) { element(e, ElementOutput(energy[e] = 0, f, nullptr)); },
+                                       residual);
         });
       },
       material_);
   for (Scalar w : energy) out.strain_energy += w;
 
-  const NodeArray f_ext = external_forces(displacement, loads);
+  external_forces(displacement, loads, buf);
+  const NodeArray& f_ext = buf.external_forces;
   for (Index n = 0; n < mesh_.num_nodes(); ++n)
     for (int i = 0; i < 3; ++i) {
       const Index eq = dofs_.equation(n, i);
       if (eq >= 0) residual[eq] -= f_ext(n, i);
     }
   if (tangent) {
-    const NodeArray x = mesh_.nodes + displacement;
+    buf.positions = mesh_.nodes + displacement;
     for (std::size_t c = 0; c < couples_.size(); ++c)
-      couples_[c].for_each_load_stiffness(x, loads.couple_moments[c], [&](Index a, int i, Index b, int j, Scalar v) {
+      couples_[c].for_each_load_stiffness(buf.positions, loads.couple_moments[c], [&](Index a, int i, Index b, int j, Scalar v) {
         const Index row = dofs_.equation(a, i), col = dofs_.equation(b, j);
         if (row >= 0 && col >= 0) tangent->valuePtr()[assembler_.find_slot(row, col)] -= v;
       });
@@ -151,11 +156,11 @@ NodeArray Model::nodal_residual(const NodeArray& displacement, const LoadState& 
   NodeArray r = -external_forces(displacement, loads);
   std::visit(
       [&](const auto& law) {
-        for_each_element_result(law, displacement, loads, false, [&](auto&& element) {
+        for_each_element_result(law, displacement, loads, [&](auto&& element) {
           // Serial: runs once per load step, for reactions.
           for (Index e = 0; e < mesh_.num_elements(); ++e) {
             ElementResult res;
-            element(e, res);
+            element(e, ElementOutput(res, false));
             for (int a = 0; a < 8; ++a) r.row(mesh_.elements(e, a)) += res.force.segment<3>(3 * a).transpose();
           }
         });
@@ -165,8 +170,14 @@ NodeArray Model::nodal_residual(const NodeArray& displacement, const LoadState& 
 }
 
 NodeArray Model::active_forces(const NodeArray& displacement, const LoadState& loads) const {
+  NodeArray f;
+  active_forces(displacement, loads, f);
+  return f;
+}
+
+void Model::active_forces(const NodeArray& displacement, const LoadState& loads, NodeArray& f) const {
   check(loads);
-  NodeArray f = NodeArray::Zero(mesh_.num_nodes(), 3);
+  f.setZero(mesh_.num_nodes(), 3);
   for (std::size_t k = 0; k < loads.active_moments.size(); ++k)
     for (Index e = 0; e < mesh_.num_elements(); ++e) {
       Vec24 fe = Vec24::Zero();
@@ -174,7 +185,6 @@ NodeArray Model::active_forces(const NodeArray& displacement, const LoadState& l
                                      fe, nullptr);
       for (int a = 0; a < 8; ++a) f.row(mesh_.elements(e, a)) += fe.segment<3>(3 * a).transpose();
     }
-  return f;
 }
 
 void Model::element_strain_stress(const NodeArray& displacement,
@@ -220,14 +230,24 @@ NodeArray Model::mass_times(const NodeArray& velocity) const {
 }
 
 NodeArray Model::displacement_from_free(const VecX& free, const LoadState& loads) const {
-  const VecX full = dofs_.expand(free);
-  NodeArray u = Eigen::Map<const NodeArray>(full.data(), mesh_.num_nodes(), 3);
-  if (loads.prescribed_displacement.size() == 0) return u;
+  NodeArray u;
+  displacement_from_free(free, loads, u);
+  return u;
+}
+
+void Model::displacement_from_free(const VecX& free, const LoadState& loads, NodeArray& u) const {
+  if (free.size() != dofs_.num_free())  // the message is built only on failure: no allocation
+    throw InputError("expected " + std::to_string(dofs_.num_free()) + " free DOF values, got " +
+                     std::to_string(free.size()));
+  u.setZero(mesh_.num_nodes(), 3);
+  // Row-major N×3: global dof 3·node + component is the linear index.
+  const std::vector<Index>& global = dofs_.free_to_global();
+  for (Index k = 0; k < free.size(); ++k) u.data()[global[k]] = free[k];
+  if (loads.prescribed_displacement.size() == 0) return;
   require(loads.prescribed_displacement.rows() == mesh_.num_nodes(),
           "the prescribed displacement must have one row per node (" + std::to_string(mesh_.num_nodes()) + "), got " +
               std::to_string(loads.prescribed_displacement.rows()));
   for (Index dof : dofs_.constrained_dofs()) u(dof / 3, dof % 3) = loads.prescribed_displacement(dof / 3, dof % 3);
-  return u;
 }
 
 VecX Model::free_from_displacement(const NodeArray& displacement) const {

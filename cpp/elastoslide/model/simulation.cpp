@@ -1,8 +1,8 @@
 #include "elastoslide/model/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <functional>
 
 #include "elastoslide/error.hpp"
 #include "elastoslide/model/static_solver.hpp"
@@ -36,7 +36,8 @@ std::vector<NodeComponent> preload_pins(const HexMesh& mesh, const std::vector<I
   return {{first, 0}, {first, 2}, {last, 0}};
 }
 
-Scalar dot_full(const NodeArray& a, const NodeArray& b) { return (a.array() * b.array()).sum(); }
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 }  // namespace
 
@@ -63,6 +64,8 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
                                    loads_.nodal_loads, loads_.active_moments);
   mass_ = model_->assembler().pattern();
   model_->assemble_mass(mass_);
+  mass_entries_ = mass_;
+  mass_entries_.prune(Scalar(0));
   tangent_ = model_->assembler().pattern();
   solver_ = make_linear_solver(options_.linear_solver);
   solver_->analyze(tangent_);
@@ -87,16 +90,24 @@ Simulation::~Simulation() = default;
 
 LoadState Simulation::loads_at(Scalar t) const {
   LoadState s;
-  for (const Program& p : loads_.couple_programs) s.couple_moments.push_back(p->value(t));
-  for (const Program& p : loads_.nodal_programs) s.nodal_load_factors.push_back(p->value(t));
+  loads_at(t, s);
+  return s;
+}
+
+void Simulation::loads_at(Scalar t, LoadState& s) const {
+  s.couple_moments.resize(loads_.couple_programs.size());
+  for (std::size_t k = 0; k < s.couple_moments.size(); ++k) s.couple_moments[k] = loads_.couple_programs[k]->value(t);
+  s.nodal_load_factors.resize(loads_.nodal_programs.size());
+  for (std::size_t k = 0; k < s.nodal_load_factors.size(); ++k)
+    s.nodal_load_factors[k] = loads_.nodal_programs[k]->value(t);
   s.active_moments.resize(loads_.active_moments.size());
-  for (std::size_t k = 0; k < loads_.active_moments.size(); ++k) {
+  for (std::size_t k = 0; k < s.active_moments.size(); ++k) {
     loads_.active_moments[k].sample(t, s.active_moments[k]);
     for (Scalar m : s.active_moments[k])
-      require(std::isfinite(m), "active moment " + std::to_string(k) + " is not finite at t = " + std::to_string(t));
+      if (!std::isfinite(m))
+        throw InputError("active moment " + std::to_string(k) + " is not finite at t = " + std::to_string(t));
   }
   s.body_acceleration = Vec3(0, -loads_.gravity, 0);
-  return s;
 }
 
 Vec2 Simulation::contact_velocity(const VecX& v, std::size_t c) const {
@@ -108,10 +119,13 @@ Vec2 Simulation::contact_velocity(const VecX& v, std::size_t c) const {
 // its derivative tangent_scale (K + velocity_scale C) into the tangent (the caller adds
 // the mass part). `friction_force`, if given, receives f_C. Returns false if an element
 // is inadmissible.
-bool Simulation::evaluate(const VecX& u, const VecX& v, const VecX& acc, const LoadState& loads, VecX& residual,
+bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, VecX& residual,
                           SparseMatrix* tangent, Scalar tangent_scale, Scalar velocity_scale, VecX* friction_force) {
-  const NodeArray u_full = model_->displacement_from_free(u, loads);
-  const Evaluation ev = model_->evaluate(u_full, loads, residual, tangent);
+  const auto start = Clock::now();
+  model_->displacement_from_free(u, loads, u_full_);
+  const Evaluation ev = model_->evaluate(u_full_, loads, residual, tangent, &buffers_);
+  timings_.assembly_seconds += seconds_since(start);
+  ++(tangent ? timings_.tangent_evaluations : timings_.residual_evaluations);
   if (!ev.admissible) return false;
   strain_energy_ = ev.strain_energy;
   if (tangent && tangent_scale != 1) {
@@ -190,8 +204,7 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   u_ = model_->free_from_displacement(u0);
   v_ = model_->free_from_displacement(v0);
   const LoadState loads = loads_at(0);
-  VecX zero = VecX::Zero(u_.size());
-  if (!evaluate(u_, v_, zero, loads, forces_, nullptr, 1, 0, &friction_))
+  if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the initial displacement inverts an element (det F <= 0)");
   factor_mass_and_set_acceleration();
   if (contact_ && plane_->normal_pressure == NormalPressure::reaction) {
@@ -199,7 +212,7 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
     // the initial state, on which friction at v₀ and hence a₀ depend.
     for (int k = 0; k < 3; ++k) {
       update_reaction_normal(u_, a_, loads);
-      evaluate(u_, v_, a_, loads, forces_, nullptr, 1, 0, &friction_);
+      evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_);
       factor_mass_and_set_acceleration();
     }
   }
@@ -210,54 +223,73 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   energy_.kinetic = 0.5 * v_.dot(mass_ * v_);
   energy_.strain = strain_energy_;
   initial_ = energy_;
+  timings_ = RunTimings{};  // the account starts with the run
 }
+
+// Newton's system of a Newmark/HHT step from the state (u_, v_, a_, forces_) over h:
+// r(x) = (1 + α) G(x) + M a(x) − α G_n, with the Newmark a(x), v(x). It keeps G, f_C
+// (in g_, fric_) and the strain energy of its last evaluation, which is the accepted
+// state when Newton converges.
+struct Simulation::NewmarkSystem {
+  Simulation& sim;
+  Scalar h, cm, cv, w;
+
+  void kinematics(const VecX& x) {
+    const IntegratorParameters& p = sim.options_.integrator;
+    sim.acc_ = cm * (x - sim.u_ - h * sim.v_) - (0.5 / p.beta - 1) * sim.a_;
+    sim.vel_ = sim.v_ + h * ((1 - p.gamma) * sim.a_ + p.gamma * sim.acc_);
+  }
+  bool evaluate(const VecX& x, VecX& r, SparseMatrix* k) {
+    kinematics(x);
+    Scalar mass_scale = cm;
+    if (sim.options_.integrator.scheme == TimeScheme::midpoint) {
+      // M (a_n + a_{n+1}) / 2 + G(u_{n+½}, v_{n+½}) = 0, i.e. M Δv / h = −G at the midpoint.
+      sim.mid_u_ = 0.5 * (sim.u_ + x);
+      sim.mid_v_ = 0.5 * (sim.v_ + sim.vel_);
+      if (!sim.evaluate(sim.mid_u_, sim.mid_v_, sim.mid_loads_, r, k, 0.5, cv, &sim.fric_)) return false;
+      sim.work_ = sim.a_ + sim.acc_;
+      r.noalias() += 0.5 * (sim.mass_entries_ * sim.work_);
+      mass_scale = 0.5 * cm;
+    } else {
+      if (!sim.evaluate(x, sim.vel_, sim.step_loads_, r, k, w, cv, &sim.fric_)) return false;
+      sim.g_ = r;
+      r.noalias() = sim.mass_entries_ * sim.acc_;
+      r += w * sim.g_ - sim.options_.integrator.alpha * sim.forces_;
+    }
+    if (k) {
+      Eigen::Map<VecX>(k->valuePtr(), k->nonZeros()) +=
+          mass_scale * Eigen::Map<const VecX>(sim.mass_.valuePtr(), sim.mass_.nonZeros());
+    }
+    return true;
+  }
+};
 
 bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
   const IntegratorParameters& p = options_.integrator;
-  const Scalar cm = 1 / (p.beta * h * h), cv = p.gamma / (p.beta * h), w = 1 + p.alpha;
-  const VecX un = u_, vn = v_, an = a_, fn = forces_;
+  NewmarkSystem system{*this, h, 1 / (p.beta * h * h), p.gamma / (p.beta * h), 1 + p.alpha};
+  loads_at(time_ + h, step_loads_);
   const bool midpoint = p.scheme == TimeScheme::midpoint;
-  const LoadState loads = loads_at(time_ + h);
-  const LoadState mid_loads = midpoint ? loads_at(time_ + 0.5 * h) : LoadState{};
-  auto kinematics = [&](const VecX& x, VecX& acc, VecX& vel) {
-    acc = cm * (x - un - h * vn) - (0.5 / p.beta - 1) * an;
-    vel = vn + h * ((1 - p.gamma) * an + p.gamma * acc);
-  };
-  VecX acc, vel, fric, g;
-  // Newton's system; for Newmark/HHT it keeps G, f_C and the strain energy of its last
-  // evaluation, which is the accepted state when Newton converges.
-  struct System {
-    std::function<bool(const VecX&, VecX&, SparseMatrix*)> fn;
-    bool evaluate(const VecX& x, VecX& r, SparseMatrix* k) { return fn(x, r, k); }
-  } system{[&](const VecX& x, VecX& r, SparseMatrix* k) {
-    kinematics(x, acc, vel);
-    Scalar mass_scale = cm;
-    if (midpoint) {
-      // M (a_n + a_{n+1}) / 2 + G(u_{n+½}, v_{n+½}) = 0, i.e. M Δv / h = −G at the midpoint.
-      if (!evaluate(0.5 * (un + x), 0.5 * (vn + vel), acc, mid_loads, r, k, 0.5, cv, &fric)) return false;
-      r += 0.5 * (mass_ * (an + acc));
-      mass_scale = 0.5 * cm;
-    } else {
-      if (!evaluate(x, vel, acc, loads, r, k, w, cv, &fric)) return false;
-      g = r;
-      r = w * g + mass_ * acc - p.alpha * fn;
-    }
-    if (k)
-      Eigen::Map<VecX>(k->valuePtr(), k->nonZeros()) +=
-          mass_scale * Eigen::Map<const VecX>(mass_.valuePtr(), mass_.nonZeros());
-    return true;
-  }};
+  if (midpoint) loads_at(time_ + 0.5 * h, mid_loads_);
   // Constant-velocity predictor: the constant-acceleration one can invert elements
   // when the start carries large accelerations (a released, non-equilibrium shape).
-  VecX x = un + h * vn;
-  const Scalar f_ext_norm = model_->free_from_displacement(f_ext_).norm();
-  const Scalar reference = std::max({(mass_ * an).norm(), f_ext_norm, (fn + friction_).norm() + f_ext_norm, 1e-300});
-  report = newton_solve(system, x, tangent_, *solver_, reference, options_.newton);
+  x_ = u_ + h * v_;
+  Scalar f_ext_squared = 0;
+  for (Index dof : model_->dofs().free_to_global()) f_ext_squared += f_ext_.data()[dof] * f_ext_.data()[dof];
+  const Scalar f_ext_norm = std::sqrt(f_ext_squared);
+  work_.noalias() = mass_entries_ * a_;
+  const Scalar reference = std::max({work_.norm(), f_ext_norm, (forces_ + friction_).norm() + f_ext_norm, 1e-300});
+  // The last step's factorization is reused only if the step size alone leaves its mass
+  // term M/(βh²) within the reuse contraction: soft, mass-dominated modes would otherwise
+  // converge no faster than that change.
+  const bool reusable = factor_step_ > 0 &&
+                        std::abs(factor_step_ * factor_step_ / (h * h) - 1) <= options_.newton.reuse_contraction;
+  newton_solve(system, x_, tangent_, *solver_, reference, options_.newton, reusable, report, newton_work_);
+  if (report.factorizations > 0) factor_step_ = h;
   if (!report.converged) return false;
-  kinematics(x, acc, vel);
+  system.kinematics(x_);
   // The midpoint rule's Newton saw the midpoint: evaluate the step-end state once.
-  if (midpoint && !evaluate(x, vel, acc, loads, g, nullptr, 1, 0, &fric)) return false;
-  accept(x, vel, acc, g, fric, loads);
+  if (midpoint && !evaluate(x_, vel_, step_loads_, g_, nullptr, 1, 0, &fric_)) return false;
+  accept(x_, vel_, acc_, g_, fric_, step_loads_);
   return true;
 }
 
@@ -270,7 +302,7 @@ bool Simulation::incremental_step(Scalar h, NewtonReport& report) {
   const VecX un = u_, vn = v_, an = a_;
   const LoadState loads = loads_at(time_ + h);
   VecX g;
-  if (!evaluate(un, vn, an, loads, g, &tangent_, 1, cv, nullptr)) return false;
+  if (!evaluate(un, vn, loads, g, &tangent_, 1, cv, nullptr)) return false;
   const VecX ghat = g + drift_;
   const SparseMatrix stiffness = tangent_;  // K + cv C, without the mass
   Eigen::Map<VecX>(tangent_.valuePtr(), tangent_.nonZeros()) += cm * Eigen::Map<const VecX>(mass_.valuePtr(), mass_.nonZeros());
@@ -287,16 +319,21 @@ bool Simulation::incremental_step(Scalar h, NewtonReport& report) {
   }
   const VecX residual = mass_ * acc0 + ghat + c_dv0;
   VecX du(un.size());
+  report.reset();
+  const auto start = Clock::now();
   solver_->factorize(tangent_);
+  report.factorization_seconds = seconds_since(start);
+  const auto factored = Clock::now();
   solver_->solve(-residual, du);
-  report = NewtonReport{};
+  report.solve_seconds = seconds_since(factored);
+  report.factorizations = 1;
   report.iterations = 1;
   report.residual_norms = {residual.norm()};
   const VecX x = un + du;
   const VecX acc = cm * du + acc0;
   const VecX vel = vn + h * ((1 - p.gamma) * an + p.gamma * acc);
   VecX g_new, fric_new;
-  if (!evaluate(x, vel, acc, loads, g_new, nullptr, 1, 0, &fric_new)) return false;
+  if (!evaluate(x, vel, loads, g_new, nullptr, 1, 0, &fric_new)) return false;
   report.converged = true;
   drift_ = ghat + stiffness * du + c_dv0 - g_new;
   accept(x, vel, acc, g_new, fric_new, loads);
@@ -305,25 +342,33 @@ bool Simulation::incremental_step(Scalar h, NewtonReport& report) {
 
 void Simulation::accept(const VecX& u, const VecX& v, const VecX& a, const VecX& forces, const VecX& friction,
                         const LoadState& loads) {
-  const VecX du = u - u_;
-  const NodeArray u_full = model_->displacement_from_free(u, loads);
-  const NodeArray f_ext = model_->external_forces(u_full, loads);
-  const NodeArray f_active = model_->active_forces(u_full, loads);
-  const LoadState none;
-  const NodeArray du_full = model_->displacement_from_free(du, none);
-  // Trapezoidal work of the external, active and friction forces over the step.
-  energy_.external_work += 0.5 * dot_full(f_ext_ + f_ext, du_full);
-  energy_.active_work -= 0.5 * dot_full(f_active_ + f_active, du_full);
-  energy_.friction_dissipation -= 0.5 * (friction_ + friction).dot(du);
+  model_->displacement_from_free(u, loads, u_full_);
+  model_->external_forces(u_full_, loads, buffers_);
+  const NodeArray& f_ext = buffers_.external_forces;
+  if (!loads_.active_moments.empty()) model_->active_forces(u_full_, loads, f_active_step_);
+  // Trapezoidal work of the external, active and friction forces over the step (du is
+  // zero on the constrained DOFs).
+  const std::vector<Index>& global = model_->dofs().free_to_global();
+  Scalar external = 0, active = 0, friction_work = 0;
+  for (Index k = 0; k < u.size(); ++k) {
+    const Scalar du = u[k] - u_[k];
+    external += (f_ext_.data()[global[k]] + f_ext.data()[global[k]]) * du;
+    friction_work += (friction_[k] + friction[k]) * du;
+    if (!loads_.active_moments.empty()) active -= (f_active_.data()[global[k]] + f_active_step_.data()[global[k]]) * du;
+  }
+  energy_.external_work += 0.5 * external;
+  energy_.active_work += 0.5 * active;
+  energy_.friction_dissipation -= 0.5 * friction_work;
+  if (!loads_.active_moments.empty()) std::swap(f_active_, f_active_step_);
   u_ = u;
   v_ = v;
   a_ = a;
   forces_ = forces;
   friction_ = friction;
   f_ext_ = f_ext;
-  f_active_ = f_active;
   if (contact_ && plane_->normal_pressure == NormalPressure::reaction) update_reaction_normal(u_, a_, loads);
-  energy_.kinetic = 0.5 * v_.dot(mass_ * v_);
+  work_.noalias() = mass_entries_ * v_;
+  energy_.kinetic = 0.5 * v_.dot(work_);
   energy_.strain = strain_energy_;
   energy_.numerical = energy_.external_work + energy_.active_work - energy_.friction_dissipation -
                       (energy_.kinetic + energy_.strain - initial_.kinetic - initial_.strain);
@@ -332,6 +377,11 @@ void Simulation::accept(const VecX& u, const VecX& v, const VecX& a, const VecX&
 void Simulation::advance(Scalar t_end) {
   require(std::isfinite(t_end), "the end time must be finite");
   if (u_.size() == 0 && model_->dofs().num_free() > 0) initialize(nullptr, nullptr);
+  const auto start = Clock::now();
+  // Each advance() starts with a fresh factorization: the iterates then depend on the
+  // state alone, so a run restored from a state() (taken between advance() calls)
+  // continues exactly as the uninterrupted one.
+  factor_step_ = 0;
   std::vector<Scalar> history;
   while (time_ < t_end - 1e-12 * std::max(Scalar(1), std::abs(t_end))) {
     const Scalar remaining = t_end - time_;
@@ -340,31 +390,40 @@ void Simulation::advance(Scalar t_end) {
     // one that would leave a sliver in two.
     if (remaining - h <= 1e-9 * h) h = remaining;
     else if (remaining - h < 0.1 * h) h = 0.5 * remaining;
-    const VecX u0 = u_, v0 = v_, a0 = a_, f0 = forces_, fr0 = friction_, d0 = drift_;
-    const NodeArray e0 = f_ext_, fa0 = f_active_;
-    const Energies en0 = energy_;
-    NewtonReport report;
+    // A step that fails leaves the state as it was: nothing to save and restore.
+    NewtonReport& report = report_;
     bool ok = false;
     try {
       ok = options_.integrator.scheme == TimeScheme::incremental ? incremental_step(h, report) : newmark_step(h, report);
     } catch (const SolverError& e) {
       report.failure = e.what();
+      factor_step_ = 0;  // a factorization may have failed half-way
     }
+    timings_.factorization_seconds += report.factorization_seconds;
+    timings_.solve_seconds += report.solve_seconds;
+    timings_.factorizations += report.factorizations;
+    timings_.solves += report.iterations;
     if (ok) {
       time_ += h;
       steps_.push_back({time_, h, report.iterations});
-      if (h >= dt_ && report.iterations <= options_.easy_iterations) dt_ = std::min(dt_ * options_.growth, options_.dt);
+      // With factor reuse, corrections are cheap and many: a step that needed at most one
+      // new factorization (its tangent barely changed) is easy too.
+      const bool easy = report.iterations <= options_.easy_iterations ||
+                        (options_.newton.reuse_factorization && report.factorizations <= 1);
+      if (h >= dt_ && easy) dt_ = std::min(dt_ * options_.growth, options_.dt);
       continue;
     }
-    u_ = u0, v_ = v0, a_ = a0, forces_ = f0, friction_ = fr0, drift_ = d0, f_ext_ = e0, f_active_ = fa0, energy_ = en0;
     history = report.residual_norms;
     dt_ = 0.5 * h;
-    if (dt_ < options_.dt_min)
+    if (dt_ < options_.dt_min) {
+      timings_.total_seconds += seconds_since(start);
       throw SolverError("time step fell below dt_min = " + std::to_string(options_.dt_min) + " s at t = " +
                             std::to_string(time_) + " s: " + report.failure,
                         time_, history);
+    }
   }
   time_ = std::max(time_, t_end);
+  timings_.total_seconds += seconds_since(start);
 }
 
 SimulationState Simulation::state() const { return {time_, dt_, u_, v_, a_, drift_, energy_, initial_}; }
@@ -384,12 +443,13 @@ void Simulation::restore(const SimulationState& s) {
   steps_.clear();
   const LoadState loads = loads_at(time_);
   if (contact_ && plane_->normal_pressure == NormalPressure::reaction) update_reaction_normal(u_, a_, loads);
-  if (!evaluate(u_, v_, a_, loads, forces_, nullptr, 1, 0, &friction_))
+  if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the checkpoint's displacement inverts an element");
   f_ext_ = model_->external_forces(model_->displacement_from_free(u_, loads), loads);
   f_active_ = model_->active_forces(model_->displacement_from_free(u_, loads), loads);
   energy_ = s.energy;
   initial_ = s.initial;
+  timings_ = RunTimings{};
 }
 
 Snapshot Simulation::snapshot() const {

@@ -20,6 +20,7 @@
 #include "elastoslide/contact/rough_plane.hpp"
 #include "elastoslide/loads/time_program.hpp"
 #include "elastoslide/model/model.hpp"
+#include "elastoslide/model/run_timings.hpp"
 #include "elastoslide/solver/linear_solver.hpp"
 #include "elastoslide/solver/newton.hpp"
 #include "elastoslide/time/integrator.hpp"
@@ -47,14 +48,22 @@ struct DynamicLoads {
 
 struct SimulationOptions {
   IntegratorParameters integrator;
-  NewtonOptions newton;
+  /// Newton's options. Default: modified Newton, the last factorization reused across
+  /// iterations and steps while it converges fast (NewtonOptions::reuse_factorization).
+  NewtonOptions newton = [] {
+    NewtonOptions o;
+    o.reuse_factorization = true;
+    return o;
+  }();
   Scalar dt = 1e-3;         ///< largest step [s]
   /// The first step is dt × first_step [-]: loads switched on at t = 0 (and friction,
   /// which builds up within ε/|a| of the start) are then resolved; the step grows from there.
   Scalar first_step = 1e-3;
   Scalar dt_min = 1e-9;     ///< a step cut below this is a SolverError [s]
   Scalar growth = 1.5;      ///< step growth after an easy step
-  int easy_iterations = 4;  ///< Newton iterations at most for a step to count as easy
+  /// Newton iterations at most for a step to count as easy; with factor reuse a step
+  /// that needed at most one factorization counts as easy too.
+  int easy_iterations = 4;
   LinearSolverKind linear_solver = LinearSolverKind::automatic;
 };
 
@@ -116,6 +125,8 @@ public:
   Scalar time() const { return time_; }
   Scalar step_size() const { return dt_; }
   const std::vector<StepRecord>& steps() const { return steps_; }
+  /// Wall time and counts of assembly, factorization and solve over all advance() calls.
+  const RunTimings& timings() const { return timings_; }
   const Model& model() const { return *model_; }
   /// Contact points (null without a floor).
   const ContactZone* contact() const { return contact_ ? &*contact_ : nullptr; }
@@ -127,8 +138,10 @@ public:
   void restore(const SimulationState& state);
 
 private:
+  struct NewmarkSystem;
   LoadState loads_at(Scalar t) const;
-  bool evaluate(const VecX& u, const VecX& v, const VecX& acc, const LoadState& loads, VecX& residual,
+  void loads_at(Scalar t, LoadState& loads) const;
+  bool evaluate(const VecX& u, const VecX& v, const LoadState& loads, VecX& residual,
                 SparseMatrix* tangent, Scalar tangent_scale, Scalar velocity_scale, VecX* friction_force);
   bool newmark_step(Scalar dt, NewtonReport& report);
   bool incremental_step(Scalar dt, NewtonReport& report);
@@ -161,6 +174,18 @@ private:
   Scalar strain_energy_ = 0;
   Energies energy_, initial_;
   std::vector<StepRecord> steps_;
+  RunTimings timings_;
+  Scalar factor_step_ = 0;  // step size of the tangent solver_ holds factored (0: none), for reuse
+
+  // Workspaces of the step loop, sized once, so that a step allocates nothing.
+  SparseMatrix mass_entries_;  // mass_ without the pattern's structural zeros (2/3 of it), for products
+  LoadState step_loads_, mid_loads_;  // at the step's end and (midpoint rule) its middle
+  EvaluationBuffers buffers_;
+  NodeArray u_full_;
+  VecX x_, acc_, vel_, fric_, g_, work_, mid_u_, mid_v_;
+  NodeArray f_active_step_;  // active moments' forces at the step's end
+  NewtonWorkspace newton_work_;
+  NewtonReport report_;
   std::vector<Scalar> last_normal_;  // N_a used at the last evaluation
   std::vector<Mat2> last_damping_;   // −∂f_C/∂v per contact point at the last evaluation
 };

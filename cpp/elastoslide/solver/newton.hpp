@@ -1,13 +1,16 @@
 #pragma once
 /// @file newton.hpp
-/// Newton–Raphson on the consistent tangent with a line search.
+/// Newton–Raphson on the consistent tangent with a line search, optionally as modified
+/// Newton (the factorization of an earlier tangent reused while it converges fast).
 /// The system is any object with
 ///   bool evaluate(const VecX& x, VecX& residual, SparseMatrix* tangent);
 /// returning false where x is inadmissible (an inverted element, det F ≤ 0); the
-/// line search then shortens the step. The solver owns no state between calls except
-/// the caller's LinearSolver, whose symbolic analysis is reused.
+/// line search then shortens the step. `tangent` null asks for the residual alone.
+/// The solver owns no state between calls except the caller's LinearSolver, whose
+/// symbolic analysis (and, with reuse, numeric factorization) is reused.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -27,6 +30,20 @@ struct NewtonOptions {
   Scalar increment_tolerance = 1e-13;
   /// Line-search trials after the full step.
   int max_backtracks = 10;
+  /// Modified Newton: keep the last factorization for the next corrections (and, when the
+  /// caller says so, for the next solve of the same system) while each correction made
+  /// with it lowers ‖r‖ by the factor reuse_contraction at least; otherwise refactor at
+  /// the current iterate. Convergence is tested exactly as with plain Newton; only the
+  /// corrections differ. Corrections with a reused factor take no line search: one that
+  /// does not lower ‖r‖ is discarded and the tangent refactored.
+  bool reuse_factorization = false;
+  Scalar reuse_contraction = 0.25;
+  /// With reuse: Anderson acceleration of the corrections made with a reused factor over
+  /// this many previous ones (0: plain modified Newton; at most 8). The corrections
+  /// x ↦ x − P⁻¹r(x) of one factor P form a fixed-point map; mixing the last few (a
+  /// secant model of the change of the tangent since P, like GMRES on the linear part)
+  /// saves corrections where the friction terms have moved away from P (B1: 10 % fewer).
+  int reuse_acceleration_depth = 5;
 };
 
 struct NewtonReport {
@@ -35,19 +52,59 @@ struct NewtonReport {
   std::vector<Scalar> residual_norms;  ///< ‖r‖ before each iteration and at the end [N]
   std::vector<Scalar> energy_norms;    ///< |Δx·r| of each iteration [J]
   int backtracks = 0;                  ///< line-search trials beyond the full step, all iterations
+  int factorizations = 0;              ///< numeric factorizations of the tangent
+  int rejected_reuses = 0;             ///< corrections with a reused factor that were discarded
+  double factorization_seconds = 0;    ///< wall time in LinearSolver::factorize [s]
+  double solve_seconds = 0;            ///< wall time in LinearSolver::solve [s]
   std::string failure;                 ///< why it did not converge (empty if it did)
+  /// Back to a fresh report, keeping the vectors' storage.
+  void reset() {
+    converged = false;
+    iterations = backtracks = factorizations = rejected_reuses = 0;
+    residual_norms.clear();
+    energy_norms.clear();
+    factorization_seconds = solve_seconds = 0;
+    failure.clear();
+  }
+};
+
+/// Newton's vectors, kept by a caller that solves repeatedly so that no solve allocates.
+struct NewtonWorkspace {
+  VecX r, dx, trial, r_trial, step;
+  // Anderson acceleration: the previous iterate and correction, and the differences of
+  // the last ones (columns, a circular buffer of reuse_acceleration_depth).
+  VecX x_previous, dx_previous;
+  Eigen::MatrixXd x_differences, dx_differences;
 };
 
 /// Solves residual(x) = 0 from the initial guess `x` (updated in place). `tangent`
 /// must carry the system's sparsity pattern; `solver` must have analyzed it.
+/// `factor_of_system`: the solver holds a factorization of this system's tangent at some
+/// earlier state (e.g. the previous time step's); used only with reuse_factorization.
+///
+/// The tangent is assembled only where a factorization needs it: line-search trials and
+/// the iterates that end the solve evaluate the residual alone.
+/// Into `report` (reset first), with the vectors of `work`: no allocation once these are
+/// sized, unless the solve fails (the failure message).
 template <class System>
-NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& solver,
-                          Scalar reference_force, const NewtonOptions& options) {
-  NewtonReport report;
-  VecX r(x.size()), dx(x.size()), trial(x.size()), r_trial(x.size());
-  if (!system.evaluate(x, r, &tangent)) {
+void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& solver, Scalar reference_force,
+                  const NewtonOptions& options, bool factor_of_system, NewtonReport& report, NewtonWorkspace& work) {
+  using Clock = std::chrono::steady_clock;
+  report.reset();
+  VecX &r = work.r, &dx = work.dx, &trial = work.trial, &r_trial = work.r_trial, &step = work.step;
+  for (VecX* v : {&r, &dx, &trial, &r_trial, &step, &work.x_previous, &work.dx_previous}) v->resize(x.size());
+  const int depth = options.reuse_factorization ? std::clamp(options.reuse_acceleration_depth, 0, 8) : 0;
+  work.x_differences.resize(x.size(), depth);
+  work.dx_differences.resize(x.size(), depth);
+  int stored = 0, next_column = 0;  // Anderson history of the current factor
+  bool have_previous = false;
+  // Without reuse every iteration factors the tangent at its iterate: assemble it with the
+  // first residual. With a reusable factor the first iteration tries that one first.
+  bool have_factor = options.reuse_factorization && factor_of_system;
+  bool tangent_at_x = !have_factor;
+  if (!system.evaluate(x, r, tangent_at_x ? &tangent : nullptr)) {
     report.failure = "the initial state is inadmissible (an element with det F <= 0)";
-    return report;
+    return;
   }
   const Scalar tolerance = options.residual_tolerance * std::max(reference_force, r.norm());
   Scalar energy0 = 0;
@@ -56,30 +113,90 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
     report.residual_norms.push_back(norm);
     if (!std::isfinite(norm)) {
       report.failure = "the residual is not finite";
-      return report;
+      return;
     }
     if (norm <= tolerance) break;
     if (report.iterations >= options.max_iterations) {
       report.failure = "no convergence in " + std::to_string(options.max_iterations) + " iterations";
-      return report;
+      return;
     }
-    solver.factorize(tangent);
-    solver.solve(-r, dx);
+    const bool fresh = !have_factor;  // a Newton direction, from the tangent at x
+    if (fresh && !tangent_at_x && !system.evaluate(x, r, &tangent)) {
+      report.failure = "the iterate became inadmissible";  // not reached: x was admissible
+      return;
+    }
+    const auto start = Clock::now();
+    if (fresh) {
+      solver.factorize(tangent);
+      ++report.factorizations;
+      have_factor = true;
+      stored = 0;  // a new fixed-point map
+      have_previous = false;
+    }
+    const auto factored = Clock::now();
+    solver.solve(r, dx);
+    dx = -dx;
+    report.factorization_seconds += std::chrono::duration<double>(factored - start).count();
+    report.solve_seconds += std::chrono::duration<double>(Clock::now() - factored).count();
+    tangent_at_x = false;
     ++report.iterations;
     const Scalar energy = std::abs(dx.dot(r));
     report.energy_norms.push_back(energy);
-    if (report.iterations == 1) energy0 = energy;
+    if (energy0 == 0) energy0 = energy;
     // At round-off level the residual may stall above a tight tolerance: accept the
     // step when the energy or increment norm says the correction is negligible.
     if (report.iterations > 1 &&
         (energy <= options.energy_tolerance * energy0 || dx.norm() <= options.increment_tolerance * x.norm())) {
       x += dx;
-      if (!system.evaluate(x, r, &tangent)) {
+      if (!system.evaluate(x, r, nullptr)) {
         report.failure = "the last correction made an element inadmissible";
-        return report;
+        return;
       }
       report.residual_norms.push_back(r.norm());
       break;
+    }
+    step = dx;
+    if (depth > 0) {
+      if (have_previous) {
+        work.x_differences.col(next_column) = x - work.x_previous;
+        work.dx_differences.col(next_column) = dx - work.dx_previous;
+        next_column = (next_column + 1) % depth;
+        stored = std::min(stored + 1, depth);
+      }
+      work.x_previous = x;
+      work.dx_previous = dx;
+      have_previous = true;
+      if (!fresh && stored > 0) {
+        // γ = argmin ‖Δx − D γ‖ (D: the correction differences), by the normal equations
+        // (fixed-size storage: no allocation); step = Δx − (X + D) γ.
+        Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8> normal(stored, stored);
+        Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 8, 1> rhs(stored);
+        for (int i = 0; i < stored; ++i) {
+          rhs[i] = work.dx_differences.col(i).dot(dx);
+          for (int j = 0; j <= i; ++j) normal(i, j) = normal(j, i) = work.dx_differences.col(i).dot(work.dx_differences.col(j));
+        }
+        normal.diagonal().array() += 1e-14 * normal.trace();
+        const Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 8, 1> gamma = normal.ldlt().solve(rhs);
+        for (int i = 0; i < stored; ++i)
+          step -= gamma[i] * (work.x_differences.col(i) + work.dx_differences.col(i));
+      }
+    }
+    if (!fresh) {
+      // Modified Newton step with a factor of an earlier tangent: kept if it lowers ‖r‖;
+      // the factor is kept while each such step contracts ‖r‖ by reuse_contraction.
+      trial = x + step;
+      const bool admissible = system.evaluate(trial, r_trial, nullptr) && std::isfinite(r_trial.squaredNorm());
+      const Scalar trial_norm = admissible ? r_trial.norm() : norm;
+      if (!admissible || trial_norm > options.reuse_contraction * norm) have_factor = false;
+      if (admissible && trial_norm < norm) {
+        x = trial;
+        r = r_trial;
+      } else {
+        ++report.rejected_reuses;
+        if (report.iterations == 1) energy0 = 0;  // the energy scale comes from a kept correction
+      }
+      if (!have_factor) stored = 0, have_previous = false;
+      continue;
     }
     // A full step that lowers ‖r‖ is kept. Otherwise, a line search on the slope
     // s(α) = Δx·r(x + αΔx) (Crisfield; Bonet & Wood §7.6), which for a conservative
@@ -90,7 +207,7 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
     bool accepted = false;
     for (int k = 0; k <= options.max_backtracks; ++k) {
       trial = x + alpha * dx;
-      if (!system.evaluate(trial, r_trial, &tangent) || !std::isfinite(r_trial.squaredNorm())) {
+      if (!system.evaluate(trial, r_trial, nullptr) || !std::isfinite(r_trial.squaredNorm())) {
         alpha *= 0.5;
         ++report.backtracks;
         continue;
@@ -106,13 +223,24 @@ NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, Linear
     }
     if (!accepted) {
       report.failure = "the line search found no admissible step (every trial inverts an element)";
-      system.evaluate(x, r, &tangent);  // leave the tangent consistent with x
-      return report;
+      return;
     }
     x = trial;
     r = r_trial;
+    // Plain Newton factors the next tangent; modified Newton keeps this factor, unless
+    // the line search had to shorten the step (the tangent is then a poor model).
+    have_factor = options.reuse_factorization && alpha == 1;
   }
   report.converged = true;
+}
+
+/// As above, returning the report, with temporary vectors.
+template <class System>
+NewtonReport newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& solver,
+                          Scalar reference_force, const NewtonOptions& options) {
+  NewtonReport report;
+  NewtonWorkspace work;
+  newton_solve(system, x, tangent, solver, reference_force, options, false, report, work);
   return report;
 }
 
