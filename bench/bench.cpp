@@ -31,6 +31,7 @@
 #include "elastoslide/model/model.hpp"
 #include "elastoslide/model/simulation.hpp"
 #include "elastoslide/solver/cholmod_solver.hpp"
+#include "distorted_element.hpp"
 
 using namespace elastoslide;
 
@@ -217,24 +218,9 @@ double element_flops(bool plain, double law_flops) {
                : 9 * point_flops_common + 10 * law_flops + stabilized_fusion_flops;
 }
 
-// The distorted element and finite deformation of tests/cpp/test_hex8_kernel.cpp.
-Mat83 distorted_element() {
-  Mat83 x;
-  for (int a = 0; a < 8; ++a)
-    for (int j = 0; j < 3; ++j) x(a, j) = 0.005 * (1 + hex8::corners[a][j]);
-  x.row(6) += Vec3(0.002, 0.001, -0.0015).transpose();
-  x.row(1) += Vec3(0.001, -0.0005, 0.0005).transpose();
-  x.row(4) += Vec3(-0.0007, 0.0004, 0.001).transpose();
-  return x;
-}
-
-Mat83 finite_displacement(const Mat83& x) {
-  Mat3 a;
-  a << 0.15, 0.10, -0.05, -0.08, -0.10, 0.07, 0.04, 0.06, 0.20;
-  Mat83 u = x * a.transpose();
-  for (int k = 0; k < 8; ++k) u(k, k % 3) += 0.0004 * ((k * 7) % 5 - 2);
-  return u;
-}
+// The distorted element and finite deformation of the kernel tests.
+using elastoslide::testing::distorted_element;
+using elastoslide::testing::finite_displacement;
 
 struct KernelResult {
   std::string element, material;

@@ -8,33 +8,16 @@
 
 #include "elastoslide/element/hex8_kernel.hpp"
 #include "elastoslide/material/material.hpp"
+#include "distorted_element.hpp"
 #include "fd_check.hpp"
 
 using namespace elastoslide;
+using elastoslide::testing::distorted_element;
 using elastoslide::testing::fd_jacobian;
+using elastoslide::testing::finite_displacement;
 using elastoslide::testing::relative_error;
 
 namespace {
-
-// A distorted (non-parallelepiped) element of ~1 cm size.
-Mat83 distorted_element() {
-  Mat83 x;
-  for (int a = 0; a < 8; ++a)
-    for (int j = 0; j < 3; ++j) x(a, j) = 0.005 * (1 + hex8::corners[a][j]);
-  x.row(6) += Vec3(0.002, 0.001, -0.0015).transpose();
-  x.row(1) += Vec3(0.001, -0.0005, 0.0005).transpose();
-  x.row(4) += Vec3(-0.0007, 0.0004, 0.001).transpose();
-  return x;
-}
-
-// A finite deformation: ~20 % stretch and shear plus a rotation, and a non-affine part.
-Mat83 finite_displacement(const Mat83& x) {
-  Mat3 a;
-  a << 0.15, 0.10, -0.05, -0.08, -0.10, 0.07, 0.04, 0.06, 0.20;
-  Mat83 u = x * a.transpose();
-  for (int k = 0; k < 8; ++k) u(k, k % 3) += 0.0004 * ((k * 7) % 5 - 2);
-  return u;
-}
 
 Eigen::Map<const Eigen::VectorXd> flat(const Mat83& u) {
   // Mat83 is column-major; copy node-major.
