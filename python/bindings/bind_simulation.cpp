@@ -132,6 +132,23 @@ void define_simulation(py::module_& m) {
             sim.restore(st);
           },
           py::arg("state"))
+      .def_property_readonly(
+          "timings",
+          [](const Simulation& sim) {
+            const RunTimings& t = sim.timings();
+            py::dict d;
+            d["total_seconds"] = t.total_seconds;
+            d["assembly_seconds"] = t.assembly_seconds;
+            d["factorization_seconds"] = t.factorization_seconds;
+            d["solve_seconds"] = t.solve_seconds;
+            d["other_seconds"] = t.other_seconds();
+            d["residual_evaluations"] = t.residual_evaluations;
+            d["tangent_evaluations"] = t.tangent_evaluations;
+            d["factorizations"] = t.factorizations;
+            d["solves"] = t.solves;
+            return d;
+          },
+          "Where the run's wall time went (over its advance() calls): seconds and counts.")
       .def_property_readonly("time", &Simulation::time)
       .def_property_readonly("step_size", &Simulation::step_size)
       .def_property_readonly("num_steps", [](const Simulation& sim) { return sim.steps().size(); })

@@ -117,6 +117,7 @@ def write_summary(config, results, out: Path, wall: float) -> dict:
         "com_displacement_m": {"x": float(moved[0]), "z": float(moved[2])},
         "max_com_excursion_m": float(np.max(np.linalg.norm((results.com - results.com[0])[:, [0, 2]], axis=1))),
         "energy_J": {key: float(values[-1]) for key, values in results.energy.items()},
+        "timings": results.timings,
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     return summary

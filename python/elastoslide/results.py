@@ -109,6 +109,11 @@ class Results:
         Newton iterations of each step.
     interrupted : bool
         True if the run stopped early (Ctrl-C or a solver failure).
+    timings : dict
+        Where the run's wall time went, measured by the core: ``total_seconds``,
+        ``assembly_seconds``, ``factorization_seconds``, ``solve_seconds``,
+        ``other_seconds``, and counts ``residual_evaluations``, ``tangent_evaluations``,
+        ``factorizations``, ``solves`` (empty for loaded results).
     """
 
     time: np.ndarray
@@ -127,6 +132,7 @@ class Results:
     step_dt: np.ndarray = field(default_factory=lambda: np.zeros(0))
     newton_iterations: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
     interrupted: bool = False
+    timings: dict = field(default_factory=dict)
 
     def save(self, path, elements=None) -> None:
         """Write to HDF5 (h5py). Layout: datasets ``time (T,)``, ``displacements``,

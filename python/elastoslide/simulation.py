@@ -177,6 +177,7 @@ class Simulation:
                 writer.close(sim.step_records(0), interrupted or failure is not None)
         results = Results._from_snapshots(mesh.nodes, snapshots, sim.contact_nodes, sim.step_records(0),
                                           interrupted or failure is not None)
+        results.timings = sim.timings
         if failure is not None:
             failure.results = results
             raise failure

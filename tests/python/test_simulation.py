@@ -123,3 +123,17 @@ def test_nodal_force_accelerates_a_floating_body():
     assert res.com[-1, 2] - res.com[0, 2] == pytest.approx(expected, rel=1e-6)
     assert res.energy["external_work"][-1] == pytest.approx(res.energy["kinetic"][-1] + res.energy["strain"][-1],
                                                             rel=1e-3)
+
+
+def test_results_say_where_the_time_went():
+    body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(10, 1, 1))
+    sim = es.Simulation(body, es.StVenantKirchhoff(young=1.7e8, poisson=0.48, density=1.7e3),
+                        es.RoughPlane(mu=1.0), [es.EndTorque("tail", 1.2e-3)], integrator="hht", alpha=-0.3)
+    res = sim.run(t_end=0.02, dt=1e-3)
+    t = res.timings
+    parts = t["assembly_seconds"] + t["factorization_seconds"] + t["solve_seconds"]
+    assert 0 < parts <= t["total_seconds"]
+    assert t["other_seconds"] == pytest.approx(t["total_seconds"] - parts, abs=1e-12)
+    # Every factorization follows a tangent assembly; every step solves at least once.
+    assert 0 < t["factorizations"] <= t["tangent_evaluations"]
+    assert t["solves"] >= len(res.step_dt) and t["solves"] == res.newton_iterations.sum()
