@@ -60,8 +60,9 @@ def main(argv=None) -> int:
 def run_case(config_path, out, progress: bool = True) -> Results:
     """Run one configuration into the directory `out`: results, figures, GIF, VTK, summary.
 
-    On a solver failure the results computed so far stay in ``results.h5`` and their
-    figures are drawn before the SolverError propagates."""
+    On a failure during the run (SolverError, or a ValueError from a load callable) the
+    results computed so far stay in ``results.h5`` and their figures are drawn before the
+    error propagates."""
     config = load_config(config_path)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -71,7 +72,9 @@ def run_case(config_path, out, progress: bool = True) -> Results:
     failure = None
     try:
         results = config.simulation_object().run(**config.run, progress=progress, out=out / "results.h5")
-    except SolverError as error:
+    except (SolverError, ValueError) as error:
+        if not hasattr(error, "results"):
+            raise  # rejected before the run started: nothing computed
         failure, results = error, error.results
     wall = time.perf_counter() - start
     draw(config, results, out)

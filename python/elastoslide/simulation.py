@@ -101,6 +101,9 @@ class Simulation:
         ------
         SolverError
             The step fell below dt_min; ``err.results`` holds everything computed before.
+        ValueError
+            Bad input, or a program or field callable failed (raised, returned NaN or a
+            wrong shape) during the run; then ``err.results`` holds the outputs before it.
         """
         t_end = float(t_end)
         if not math.isfinite(t_end) or t_end <= 0:
@@ -168,7 +171,7 @@ class Simulation:
                     bar.update(1)
         except KeyboardInterrupt:
             interrupted = True
-        except _core.SolverError as error:
+        except (_core.SolverError, ValueError) as error:  # ValueError: a load callable failed mid-run
             failure = error
         finally:
             if bar:

@@ -87,3 +87,17 @@ def test_bad_actuation_inputs_name_the_problem():
         run([es.EndTorque("head", lambda t: float("nan"))])
     with pytest.raises(ValueError, match="one number per station"):
         run([es.ActiveMoment(lambda z, t: [1.0, 2.0])])
+
+
+def test_a_callable_failing_mid_run_keeps_the_results(tmp_path):
+    def flaky(t):
+        if t > 0.012:
+            raise RuntimeError("sensor offline")
+        return 1e-3
+
+    sim = es.Simulation(beam(), es.StVenantKirchhoff(**PAPER), es.RoughPlane(mu=1.0), [es.EndTorque("head", flaky)])
+    with pytest.raises(ValueError, match="sensor offline") as error:
+        sim.run(t_end=0.03, dt=1e-3, output_interval=5e-3, out=tmp_path / "run.h5")
+    kept = error.value.results
+    assert kept.interrupted and kept.time[-1] == pytest.approx(0.01)
+    np.testing.assert_array_equal(es.Results.load(tmp_path / "run.h5").positions, kept.positions)
