@@ -37,7 +37,7 @@ struct NewtonOptions {
   /// corrections differ. Corrections with a reused factor take no line search: one that
   /// does not lower ‖r‖ is discarded and the tangent refactored.
   bool reuse_factorization = false;
-  Scalar reuse_contraction = 0.25;
+  Scalar reuse_contraction = 0.5;
   /// With reuse: Anderson acceleration of the corrections made with a reused factor over
   /// this many previous ones (0: plain modified Newton; at most 8). The corrections
   /// x ↦ x − P⁻¹r(x) of one factor P form a fixed-point map; mixing the last few (a
@@ -187,7 +187,11 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
       trial = x + step;
       const bool admissible = system.evaluate(trial, r_trial, nullptr) && std::isfinite(r_trial.squaredNorm());
       const Scalar trial_norm = admissible ? r_trial.norm() : norm;
-      if (!admissible || trial_norm > options.reuse_contraction * norm) have_factor = false;
+      // Half the iteration budget spent on one factor: refactor, so that a slow but
+      // steady contraction cannot run into max_iterations.
+      if (!admissible || trial_norm > options.reuse_contraction * norm ||
+          report.iterations >= options.max_iterations / 2)
+        have_factor = false;
       if (admissible && trial_norm < norm) {
         x = trial;
         r = r_trial;
