@@ -49,14 +49,15 @@ def floating_wave_run(integrator):
                                       envelope=es.programs.PiecewiseLinear([0, 0.02], [0, 1]))
     sim = es.Simulation(beam(), es.StVenantKirchhoff(**PAPER), None, [es.ActiveMoment(wave)], gravity=0.0,
                         integrator=integrator)
-    return sim.run(t_end=0.05, dt=1e-3, output_interval=5e-3)
+    # Momentum is conserved by the converged steps: solve them tightly.
+    return sim.run(t_end=0.05, dt=1e-3, output_interval=5e-3, tolerance=1e-12)
 
 
 def test_active_moment_keeps_a_floating_body_in_place():
     res = floating_wave_run("midpoint")
     assert np.abs(res.displacements[:, :, 0]).max() > 1e-3 * 0.1  # it bends
     np.testing.assert_allclose(res.com, res.com[:1].repeat(len(res.time), 0), rtol=0, atol=1e-12)
-    # Midpoint rule: angular momentum exact (measured 3e-15 kg·m²/s; the trapezoidal
+    # Midpoint rule: angular momentum exact (measured 5e-17 kg·m²/s with Newton to 1e-12; the trapezoidal
     # rule gives 6e-11 here).
     assert np.abs(res.angular_momentum).max() < 1e-13
 
