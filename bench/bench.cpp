@@ -624,7 +624,9 @@ void b1_sections(Json& json, bool quick, int threads) {
   json.field("wall_includes", "advance() in 0.01 s chunks with a snapshot after each; setup (model, static "
                               "equilibrium under the weight) is setup_seconds");
   json.field("step_policy", "SimulationOptions defaults (first step dt/1000, growth x1.5, modified Newton with "
-                            "reuse_contraction 0.25) with dt = 2e-3 s; see B1_dt_check");
+                            "reuse_contraction " +
+                                std::to_string(SimulationOptions{}.newton.reuse_contraction).substr(0, 4) +
+                                ") with dt = 2e-3 s; see B1_dt_check");
   json.field("notes", split_note);
   json.end_object();
   if (quick) return;
