@@ -99,13 +99,18 @@ def draw(config, results, out: Path) -> None:
 
     if len(results.time) < 2:
         return  # nothing happened yet: no figures to draw
-    times = config.output["snapshot_times"]
-    if times is not None:
-        times = [t for t in times if results.time[0] <= t <= results.time[-1]] or None
+    times = within_run(config.output["snapshot_times"], results)
     save_figures(results, out, programs=config.programs() or None, snapshot_times=times,
                  magnify=config.output["magnify"])
     if config.output["gif"] and len(results.contact_nodes):
         animate_top_view(results, out / "top_view.gif", magnify=config.output["magnify"])
+
+
+def within_run(times, results):
+    """The configured instants that lie within the run's outputs (None: none or all gone)."""
+    if times is None:
+        return None
+    return [t for t in times if results.time[0] <= t <= results.time[-1]] or None
 
 
 def write_summary(config, results, out: Path, wall: float) -> dict:
@@ -135,7 +140,9 @@ def reproduce_paper(out, progress: bool = True) -> dict:
     runs = {name: run_case(PRESETS / f"{name}.toml", out / name, progress) for name in REPRODUCE}
     study = {"equal moment vectors (preset)": runs["paper_program_II"],
              "equal bending moments (M2 = -M1)": runs["paper_program_II_bending"]}
-    times = load_config(PRESETS / "paper_program_II.toml").output["snapshot_times"]
-    save_figure(plot_shapes(study, times[:4], title="Program II: the two readings of M1 = M2"),
+    times = within_run(load_config(PRESETS / "paper_program_II.toml").output["snapshot_times"],
+                       runs["paper_program_II"])
+    times = times[:4] if times else runs["paper_program_II"].time[-1:]
+    save_figure(plot_shapes(study, times, title="Program II: the two readings of M1 = M2"),
                 out / "sign_study.png")
     return runs

@@ -167,3 +167,21 @@ def test_console_script_runs_a_configuration(tmp_path):
     bad = subprocess.run([str(script), "run", str(tmp_path / "nothing.toml"), "--out", str(tmp_path / "o")],
                          capture_output=True, text=True, timeout=60)
     assert bad.returncode == 2 and "no such configuration file" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_reproduce_writes_every_case_and_the_sign_study(tmp_path, monkeypatch):
+    # The shipped presets on a coarse mesh over 0.05 s (the full run is `make demo`).
+    presets = tmp_path / "presets"
+    presets.mkdir()
+    for name in cli.REPRODUCE:
+        text = (cli.PRESETS / f"{name}.toml").read_text()
+        text = text.replace("divisions = [40, 2, 2]", "divisions = [10, 1, 1]")
+        text = text.replace("t_end = 0.8", "t_end = 0.05").replace("t_end = 1.0", "t_end = 0.05")
+        (presets / f"{name}.toml").write_text(text)
+    monkeypatch.setattr(cli, "PRESETS", presets)
+    assert cli.main(["reproduce", "--out", str(tmp_path / "out"), "--quiet"]) == 0
+    for name in cli.REPRODUCE:
+        case = tmp_path / "out" / name
+        assert es.Results.load(case / "results.h5").time[-1] == pytest.approx(0.05)
+        assert (case / "vtk" / "results.pvd").exists() and imread(case / "snapshots.png").std() > 0
+    assert imread(tmp_path / "out" / "sign_study.png").std() > 0
