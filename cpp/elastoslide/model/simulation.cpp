@@ -345,7 +345,7 @@ void Simulation::accept(const VecX& u, const VecX& v, const VecX& a, const VecX&
   model_->displacement_from_free(u, loads, u_full_);
   model_->external_forces(u_full_, loads, buffers_);
   const NodeArray& f_ext = buffers_.external_forces;
-  if (!loads_.active_moments.empty()) model_->active_forces(u_full_, loads, f_active_step_);
+  model_->active_forces(u_full_, loads, f_active_step_);  // zero without active moments
   // Trapezoidal work of the external, active and friction forces over the step (du is
   // zero on the constrained DOFs).
   const std::vector<Index>& global = model_->dofs().free_to_global();
@@ -354,12 +354,12 @@ void Simulation::accept(const VecX& u, const VecX& v, const VecX& a, const VecX&
     const Scalar du = u[k] - u_[k];
     external += (f_ext_.data()[global[k]] + f_ext.data()[global[k]]) * du;
     friction_work += (friction_[k] + friction[k]) * du;
-    if (!loads_.active_moments.empty()) active -= (f_active_.data()[global[k]] + f_active_step_.data()[global[k]]) * du;
+    active -= (f_active_.data()[global[k]] + f_active_step_.data()[global[k]]) * du;
   }
   energy_.external_work += 0.5 * external;
   energy_.active_work += 0.5 * active;
   energy_.friction_dissipation -= 0.5 * friction_work;
-  if (!loads_.active_moments.empty()) std::swap(f_active_, f_active_step_);
+  std::swap(f_active_, f_active_step_);
   u_ = u;
   v_ = v;
   a_ = a;
