@@ -21,6 +21,20 @@ CholmodSolver::Common::Common() {
   c.supernodal = CHOLMOD_AUTO;
   c.supernodal_switch = 80;
   c.final_ll = 1;  // simplicial LLᵀ too (not LDLᵀ): a non-positive pivot is reported, as supernodal does
+  // Orderings tried, the one with the fewest nonzeros in L kept. The DOF order itself
+  // comes first: a beam meshed section by section is banded in it, and on slender meshes
+  // a band beats nested dissection (160×8×8: nnz(L) 10.5 M and 2.8 GFLOP against METIS's
+  // 11.5 M and 4.8 GFLOP).
+  c.nmethods = 3;
+  c.method[0].ordering = CHOLMOD_NATURAL;
+  c.method[1].ordering = CHOLMOD_AMD;
+  c.method[2].ordering = CHOLMOD_METIS;
+  // Looser supernode amalgamation than CHOLMOD's (0.1, 0.05 zeros for supernodes of over
+  // 16, 48 columns): a band's supernodes are otherwise narrow, BLAS runs at a third of
+  // its speed, and at 160×8×8 the factorization takes 0.37 s instead of 0.21 s (with 28 %
+  // more stored entries; the solve is unchanged, 13 ms).
+  c.zrelax[1] = 0.3;
+  c.zrelax[2] = 0.2;
 }
 
 CholmodSolver::Common::~Common() { cholmod_finish(&c); }

@@ -27,7 +27,8 @@ private:
 ///
 /// The matrix is passed to CHOLMOD as a view (no copy) of the Eigen CSC arrays with
 /// stype = 1, so only the upper triangle (row ≤ column) is read; the lower one is ignored
-/// and need not be exactly symmetric. Ordering: AMD or METIS, as CHOLMOD chooses.
+/// and need not be exactly symmetric. Ordering: the given (DOF) order, AMD or METIS,
+/// whichever fills least.
 /// analyze() runs cholmod_analyze once; factorize() only the numeric cholmod_factorize;
 /// solve() uses cholmod_solve2 with persistent workspaces (supernodal factors) or its own
 /// triangular solves (simplicial ones), so it does not allocate after the first call. Not copyable (owns the cholmod_common and the factor).
