@@ -721,8 +721,9 @@ void scaling_section(Json& json, bool quick, int threads) {
 
 void section_refinement_section(Json& json, int threads) {
   omp_set_num_threads(threads);
-  // 160 x 8 x 8: the ramp to the full step is stepped untimed, then 5 steps of 2 ms timed.
-  const RunResult r = run_b1({160, 8, 8}, 0.016, b1_dt, 0.006);
+  // 160 x 8 x 8: the ramp to the full step is stepped untimed, then 25 steps of 2 ms
+  // timed (five output intervals: a step's cost varies with the stick/slip pattern).
+  const RunResult r = run_b1({160, 8, 8}, 0.056, b1_dt, 0.006);
   json.begin_object("B1_160x8x8");
   json.field("what", "B1 on the 160 x 8 x 8 mesh (section refined), B1's step policy: steps from t = timed_from "
                      "to t_end timed after the untimed ramp");
@@ -795,6 +796,10 @@ void machine_section(Json& json, const MachineLoad& start, double wall_seconds) 
                           std::to_string(EIGEN_MINOR_VERSION));
   json.field("simd", std::string(Eigen::SimdInstructionSetsInUse()));
   json.field("omp_num_threads_env", omp_env ? omp_env : "");
+  for (const char* name : {"OMP_WAIT_POLICY", "OPENBLAS_THREAD_TIMEOUT"}) {
+    const char* value = std::getenv(name);
+    json.field(name, value ? value : "");
+  }
   json.field("blas_threads", blas_threads());
   json.field("date", utc_now());
   json.field("load_average_start", start.load_average).field("load_average_end", end.load_average);
@@ -875,9 +880,24 @@ int run(int argc, char** argv) {
   return 0;
 }
 
+/// The assembly's OpenMP threads and OpenBLAS's (CHOLMOD's BLAS) share the cores, and by
+/// default each pool's idle threads spin after their work (OpenBLAS's for 2^28 cycles,
+/// ~0.1 s), slowing the other: at 160×8×8 an assembly after a factorization took twice as
+/// long. Both libraries read their settings when they load, so the bench sets them (as
+/// the Python package does, python/elastoslide/__init__.py) and runs itself again; a value
+/// set by the caller is kept.
+void exec_with_thread_environment(char** argv) {
+  if (std::getenv("ELASTOSLIDE_BENCH_REEXEC") != nullptr) return;
+  setenv("OMP_WAIT_POLICY", "passive", 0);
+  setenv("OPENBLAS_THREAD_TIMEOUT", "20", 0);  // 2^20 cycles, ~0.4 ms
+  setenv("ELASTOSLIDE_BENCH_REEXEC", "1", 1);
+  execv("/proc/self/exe", argv);  // returns only if it failed: run with the environment as it is
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  exec_with_thread_environment(argv);
   try {
     return run(argc, argv);
   } catch (const std::exception& e) {

@@ -5,6 +5,17 @@ X lateral (width), Y vertical (height, the plane is Y = 0), Z longitudinal
 (length); the tail is the section Z = 0, the head Z = l; torques act about +Y.
 """
 
+import os
+
+# The core's assembly threads (OpenMP) and CHOLMOD's BLAS threads (OpenBLAS) share the
+# cores, and by default each pool's idle threads spin after their work (OpenBLAS's for
+# 2^28 cycles, ~0.1 s), slowing the other: at 160x8x8 an assembly after a factorization
+# took twice as long. Both libraries read these once, when they load, so they are set
+# before the core (and numpy's OpenBLAS) is imported; a value the user set is kept. The
+# benchmark (bench/bench.cpp, thread_environment) sets the same.
+os.environ.setdefault("OMP_WAIT_POLICY", "passive")
+os.environ.setdefault("OPENBLAS_THREAD_TIMEOUT", "20")  # 2^20 cycles, ~0.4 ms
+
 from . import programs
 from ._core import NeoHookean, SolverError, StVenantKirchhoff
 from .floor import RoughPlane
