@@ -110,9 +110,17 @@ void define_simulation(py::module_& m) {
                                                st.energy.external_work, st.energy.friction_dissipation,
                                                st.energy.numerical,     st.energy.active_work};
              d["initial"] = std::vector<Scalar>{st.initial.kinetic, st.initial.strain};
+             d["force_normal"] = st.force_normal;
+             const TangentPoint& p = st.factored;
+             d["factored_scalars"] =
+                 std::vector<Scalar>{p.step_size, p.load_time, p.tangent_scale, p.velocity_scale, p.mass_scale};
+             d["factored_u"] = p.u;
+             d["factored_v"] = p.v;
+             d["factored_reaction_normal"] = p.reaction_normal;
              return d;
            },
-           "The checkpoint state (free-DOF vectors, time, step size, energy account).")
+           "The checkpoint state (free-DOF vectors, time, step size, energy account, and where the "
+           "tangent held factored was evaluated).")
       .def(
           "restore",
           [](Simulation& sim, const py::dict& d) {
@@ -129,6 +137,20 @@ void define_simulation(py::module_& m) {
             st.energy = {e[0], e[1], e[2], e[3], e[4], e[5]};
             st.initial.kinetic = i[0];
             st.initial.strain = i[1];
+            if (d.contains("force_normal")) st.force_normal = d["force_normal"].cast<std::vector<Scalar>>();
+            if (d.contains("factored_scalars")) {  // older checkpoints hold no factored tangent
+              const auto f = d["factored_scalars"].cast<std::vector<Scalar>>();
+              if (f.size() != 5) throw InputError("the checkpoint's factored tangent point is malformed");
+              TangentPoint& p = st.factored;
+              p.step_size = f[0];
+              p.load_time = f[1];
+              p.tangent_scale = f[2];
+              p.velocity_scale = f[3];
+              p.mass_scale = f[4];
+              p.u = d["factored_u"].cast<VecX>();
+              p.v = d["factored_v"].cast<VecX>();
+              p.reaction_normal = d["factored_reaction_normal"].cast<std::vector<Scalar>>();
+            }
             sim.restore(st);
           },
           py::arg("state"))

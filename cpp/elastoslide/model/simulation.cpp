@@ -166,6 +166,10 @@ void Simulation::update_reaction_normal(const VecX& u, const VecX& a, const Load
   for (std::size_t c = 0; c < reaction_normal_.size(); ++c) reaction_normal_[c] = reaction(contact_->nodes()[c], 1);
 }
 
+void Simulation::add_mass(SparseMatrix& tangent, Scalar scale) const {
+  Eigen::Map<VecX>(tangent.valuePtr(), tangent.nonZeros()) += scale * Eigen::Map<const VecX>(mass_.valuePtr(), mass_.nonZeros());
+}
+
 void Simulation::factor_mass_and_set_acceleration() {
   // M a₀ = −G₀ (the bilateral constraint's rows are not part of the free system).
   const auto mass_solver = make_linear_solver(LinearSolverKind::cholmod);
@@ -199,6 +203,7 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
 
   time_ = 0;
   dt_ = options_.dt * options_.first_step;
+  factored_.step_size = 0;
   reaction_normal_ = weight_normal_;
   steps_.clear();
   u_ = model_->free_from_displacement(u0);
@@ -250,17 +255,29 @@ struct Simulation::NewmarkSystem {
       sim.work_ = sim.a_ + sim.acc_;
       r.noalias() += 0.5 * (sim.mass_entries_ * sim.work_);
       mass_scale = 0.5 * cm;
+      if (k) record(sim.mid_u_, sim.mid_v_, sim.time_ + 0.5 * h, 0.5, mass_scale);
     } else {
       if (!sim.evaluate(x, sim.vel_, sim.step_loads_, r, k, w, cv, &sim.fric_)) return false;
       sim.g_ = r;
       r.noalias() = sim.mass_entries_ * sim.acc_;
       r += w * sim.g_ - sim.options_.integrator.alpha * sim.forces_;
+      if (k) record(x, sim.vel_, sim.time_ + h, w, mass_scale);
     }
-    if (k) {
-      Eigen::Map<VecX>(k->valuePtr(), k->nonZeros()) +=
-          mass_scale * Eigen::Map<const VecX>(sim.mass_.valuePtr(), sim.mass_.nonZeros());
-    }
+    if (k) sim.add_mass(*k, mass_scale);
     return true;
+  }
+  // Newton factors every tangent it assembles but one that is not needed (the first
+  // iterate converged): the point of the last one is that of the factorization held.
+  void record(const VecX& u, const VecX& v, Scalar load_time, Scalar tangent_scale, Scalar mass_scale) {
+    TangentPoint& p = sim.evaluated_;
+    p.step_size = h;
+    p.load_time = load_time;
+    p.tangent_scale = tangent_scale;
+    p.velocity_scale = cv;
+    p.mass_scale = mass_scale;
+    p.u = u;
+    p.v = v;
+    p.reaction_normal = sim.reaction_normal_;
   }
 };
 
@@ -281,10 +298,10 @@ bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
   // The last step's factorization is reused only if the step size alone leaves its mass
   // term M/(βh²) within the reuse contraction: soft, mass-dominated modes would otherwise
   // converge no faster than that change.
-  const bool reusable = factor_step_ > 0 &&
-                        std::abs(factor_step_ * factor_step_ / (h * h) - 1) <= options_.newton.reuse_contraction;
+  const Scalar held = factored_.step_size;
+  const bool reusable = held > 0 && std::abs(held * held / (h * h) - 1) <= options_.newton.reuse_contraction;
   newton_solve(system, x_, tangent_, *solver_, reference, options_.newton, reusable, report, newton_work_);
-  if (report.factorizations > 0) factor_step_ = h;
+  if (report.factorizations > 0) std::swap(factored_, evaluated_);
   if (!report.converged) return false;
   system.kinematics(x_);
   // The midpoint rule's Newton saw the midpoint: evaluate the step-end state once.
@@ -305,7 +322,7 @@ bool Simulation::incremental_step(Scalar h, NewtonReport& report) {
   if (!evaluate(un, vn, loads, g, &tangent_, 1, cv, nullptr)) return false;
   const VecX ghat = g + drift_;
   const SparseMatrix stiffness = tangent_;  // K + cv C, without the mass
-  Eigen::Map<VecX>(tangent_.valuePtr(), tangent_.nonZeros()) += cm * Eigen::Map<const VecX>(mass_.valuePtr(), mass_.nonZeros());
+  add_mass(tangent_, cm);
   // At u = u_n the Newmark velocity differs from v_n by dv0; friction's increment C dv0.
   const VecX acc0 = -cm * h * vn - (0.5 / p.beta - 1) * an;
   const VecX dv0 = h * ((1 - p.gamma) * an + p.gamma * acc0);
@@ -378,10 +395,6 @@ void Simulation::advance(Scalar t_end) {
   require(std::isfinite(t_end), "the end time must be finite");
   if (u_.size() == 0 && model_->dofs().num_free() > 0) initialize(nullptr, nullptr);
   const auto start = Clock::now();
-  // Each advance() starts with a fresh factorization: the iterates then depend on the
-  // state alone, so a run restored from a state() (taken between advance() calls)
-  // continues exactly as the uninterrupted one.
-  factor_step_ = 0;
   std::vector<Scalar> history;
   while (time_ < t_end - 1e-12 * std::max(Scalar(1), std::abs(t_end))) {
     const Scalar remaining = t_end - time_;
@@ -397,7 +410,7 @@ void Simulation::advance(Scalar t_end) {
       ok = options_.integrator.scheme == TimeScheme::incremental ? incremental_step(h, report) : newmark_step(h, report);
     } catch (const SolverError& e) {
       report.failure = e.what();
-      factor_step_ = 0;  // a factorization may have failed half-way
+      factored_.step_size = 0;  // a factorization may have failed half-way
     }
     timings_.factorization_seconds += report.factorization_seconds;
     timings_.solve_seconds += report.solve_seconds;
@@ -426,7 +439,9 @@ void Simulation::advance(Scalar t_end) {
   timings_.total_seconds += seconds_since(start);
 }
 
-SimulationState Simulation::state() const { return {time_, dt_, u_, v_, a_, drift_, energy_, initial_}; }
+SimulationState Simulation::state() const {
+  return {time_, dt_, u_, v_, a_, drift_, energy_, initial_, last_normal_, factored_};
+}
 
 void Simulation::restore(const SimulationState& s) {
   const Index n = model_->dofs().num_free();
@@ -434,6 +449,22 @@ void Simulation::restore(const SimulationState& s) {
           "the checkpoint is for a model with " + std::to_string(s.u.size()) + " free DOFs, this one has " +
               std::to_string(n));
   require(std::isfinite(s.time) && s.step_size > 0, "the checkpoint has an invalid time or step size");
+  const TangentPoint& p = s.factored;
+  if (p.step_size > 0) {
+    require(p.u.size() == n && p.v.size() == n && std::isfinite(p.load_time) &&
+                (!contact_ || p.reaction_normal.size() == contact_->nodes().size()),
+            "the checkpoint's factored tangent point is malformed");
+    // Factor the tangent the run held, with the normal forces of its time ("reaction"
+    // mode; set from the state below).
+    reaction_normal_ = p.reaction_normal;
+    VecX residual;
+    const bool admissible = evaluate(p.u, p.v, loads_at(p.load_time), residual, &tangent_, p.tangent_scale,
+                                     p.velocity_scale, nullptr);
+    require(admissible, "the checkpoint's factored tangent point inverts an element");
+    add_mass(tangent_, p.mass_scale);
+    solver_->factorize(tangent_);
+  }
+  factored_ = p;
   time_ = s.time;
   dt_ = s.step_size;
   u_ = s.u;
@@ -442,9 +473,18 @@ void Simulation::restore(const SimulationState& s) {
   drift_ = s.drift;
   steps_.clear();
   const LoadState loads = loads_at(time_);
-  if (contact_ && plane_->normal_pressure == NormalPressure::reaction) update_reaction_normal(u_, a_, loads);
+  const bool reaction = contact_ && plane_->normal_pressure == NormalPressure::reaction;
+  if (reaction) {
+    if (s.force_normal.empty()) {
+      update_reaction_normal(u_, a_, loads);  // without them: the state's own reactions
+    } else {
+      require(s.force_normal.size() == contact_->nodes().size(), "the checkpoint's normal forces are malformed");
+      reaction_normal_ = s.force_normal;
+    }
+  }
   if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the checkpoint's displacement inverts an element");
+  if (reaction) update_reaction_normal(u_, a_, loads);  // for the next step, as accept() does
   f_ext_ = model_->external_forces(model_->displacement_from_free(u_, loads), loads);
   f_active_ = model_->active_forces(model_->displacement_from_free(u_, loads), loads);
   energy_ = s.energy;

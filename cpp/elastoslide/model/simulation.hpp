@@ -90,11 +90,26 @@ struct Snapshot {
   Energies energy;
 };
 
+/// Where the tangent that the linear solver holds factored was evaluated. Modified Newton
+/// reuses that factorization across steps, so a restored run factors the same tangent
+/// again to continue exactly as the uninterrupted one.
+struct TangentPoint {
+  Scalar step_size = 0;  ///< of the step it was made for [s]; 0: no factorization held
+  Scalar load_time = 0;  ///< the loads' time [s]
+  Scalar tangent_scale = 1, velocity_scale = 0, mass_scale = 0;  ///< s (K + c C) + m M
+  VecX u, v;             ///< free DOFs
+  std::vector<Scalar> reaction_normal;  ///< N_a of "reaction" mode then (else unused)
+};
+
 /// Everything a run needs to continue exactly where it stopped (a checkpoint).
 struct SimulationState {
   Scalar time = 0, step_size = 0;
   VecX u, v, a, drift;       ///< free DOFs
   Energies energy, initial;  ///< the account so far and its start
+  /// N_a the state's friction forces were evaluated with ("reaction" mode: the reactions
+  /// of the state before, the normal force lagging one step); optional in "weight" mode.
+  std::vector<Scalar> force_normal;
+  TangentPoint factored;     ///< optional: without it the run continues to solver tolerance
 };
 
 /// One accepted step.
@@ -134,7 +149,8 @@ public:
   /// The state to continue from (see restore()).
   SimulationState state() const;
   /// Continues from a state() of a simulation of the same model: the forces are
-  /// re-evaluated from it, so the continuation is the uninterrupted run's.
+  /// re-evaluated from it and the reused tangent factored again, so the continuation is
+  /// the uninterrupted run's.
   void restore(const SimulationState& state);
 
 private:
@@ -148,6 +164,8 @@ private:
   /// Moves to the converged step-end state and books the step's energies.
   void accept(const VecX& u, const VecX& v, const VecX& a, const VecX& forces, const VecX& friction,
               const LoadState& loads);
+  /// tangent += scale · M (same pattern).
+  void add_mass(SparseMatrix& tangent, Scalar scale) const;
   void factor_mass_and_set_acceleration();
   void update_reaction_normal(const VecX& u, const VecX& a, const LoadState& loads);
   Vec2 contact_velocity(const VecX& v, std::size_t c) const;
@@ -175,7 +193,8 @@ private:
   Energies energy_, initial_;
   std::vector<StepRecord> steps_;
   RunTimings timings_;
-  Scalar factor_step_ = 0;  // step size of the tangent solver_ holds factored (0: none), for reuse
+  TangentPoint factored_;  // of the factorization solver_ holds, for reuse (step_size 0: none)
+  TangentPoint evaluated_; // of the last tangent evaluated in a Newmark step
 
   // Workspaces of the step loop, sized once, so that a step allocates nothing.
   SparseMatrix mass_entries_;  // mass_ without the pattern's structural zeros (2/3 of it), for products
