@@ -699,17 +699,32 @@ void scaling_section(Json& json, bool quick, int threads) {
   const std::vector<Divisions> meshes = quick ? std::vector<Divisions>{{10, 1, 1}, {20, 1, 1}}
                                               : std::vector<Divisions>{{40, 2, 2}, {80, 2, 2}, {160, 2, 2}, {320, 2, 2}};
   const double from = quick ? 0.01 : 0.05, until = quick ? 0.02 : 0.15;
+  // Each timed window is short (0.07-0.7 s), and single runs on this VM vary by ±15 %,
+  // which moved the fitted exponent between 0.97 and 1.17: the median of 5 trials per
+  // mesh is used, the trials taken round-robin over the meshes so that a slow spell of
+  // the machine is shared by all of them.
+  const int trials = quick ? 1 : 5;
+  std::vector<std::vector<RunResult>> runs(meshes.size());
+  for (int k = 0; k < trials; ++k)
+    for (std::size_t m = 0; m < meshes.size(); ++m) runs[m].push_back(run_b1(meshes[m], until, b1_dt, from));
   std::vector<double> dofs, per_step;
   json.begin_object("scaling");
   json.field("what", "seconds per step of B1 refined along the length (divisions Z x 2 x 2), B1's step policy, "
-                     "timed from t = timed_from to t_end after an untimed start");
+                     "timed from t = timed_from to t_end after an untimed start; of each mesh's trials, the "
+                     "median one is reported");
+  json.field("trials", trials);
   json.begin_array("cases");
-  for (const Divisions& d : meshes) {
-    const RunResult r = run_b1(d, until, b1_dt, from);
+  for (std::vector<RunResult>& trial_runs : runs) {
+    std::sort(trial_runs.begin(), trial_runs.end(),
+              [](const RunResult& a, const RunResult& b) { return a.run_seconds < b.run_seconds; });
+    const RunResult& r = trial_runs[trial_runs.size() / 2];
+    std::vector<double> trial_per_step;
+    for (const RunResult& t : trial_runs) trial_per_step.push_back(t.run_seconds / t.steps);
     dofs.push_back(r.dofs);
     per_step.push_back(r.run_seconds / r.steps);
     json.begin_object();
     write_run(json, r);
+    json.field("seconds_per_step_trials", trial_per_step);
     json.end_object();
   }
   json.end_array();
