@@ -32,12 +32,13 @@ Mat83 unflat(const Eigen::VectorXd& v) {
 }
 
 template <class Law>
-ElementResult evaluate(ElementTechnology tech, const Law& law, const hex8::Geometry& geo, const Mat83& u) {
+ElementResult evaluate(ElementTechnology tech, const Law& law, const hex8::Geometry& geo, const Mat83& u,
+                       bool with_tangent = true) {
   ElementResult r;
   bool ok = tech == ElementTechnology::plain
-                ? plain_element(law, geo, u, true, r)
+                ? plain_element(law, geo, u, with_tangent, r)
                 : stabilized_element(law, law.with_constants(stabilization_constants(law.constants())),
-                                     stabilization_parameter(geo, law.constants().poisson), geo, u, true, r);
+                                     stabilization_parameter(geo, law.constants().poisson), geo, u, with_tangent, r);
   EXPECT_TRUE(ok);
   return r;
 }
@@ -83,6 +84,20 @@ TEST_P(KernelTest, TangentIsForceDerivative) {
     const ElementResult r = evaluate(GetParam().tech, law, geo, unflat(u0));
     EXPECT_LT(relative_error(r.tangent, fd_jacobian(force, u0, 1e-8)), 1e-6);
     EXPECT_LT((r.tangent - r.tangent.transpose()).norm(), 1e-12 * r.tangent.norm());
+  });
+}
+
+TEST_P(KernelTest, ResidualOnlyEvaluationMatchesTheFullOne) {
+  // Without the tangent the laws' stress() path is taken: same force and energy to
+  // round-off (1e-13 relative).
+  with_law([&](const auto& law) {
+    const Mat83 x = distorted_element();
+    const hex8::Geometry geo = hex8::geometry(x);
+    const Mat83 u = finite_displacement(x);
+    const ElementResult full = evaluate(GetParam().tech, law, geo, u);
+    const ElementResult residual = evaluate(GetParam().tech, law, geo, u, false);
+    EXPECT_LE((residual.force - full.force).norm(), 1e-13 * full.force.norm());
+    EXPECT_NEAR(residual.energy, full.energy, 1e-13 * std::abs(full.energy));
   });
 }
 

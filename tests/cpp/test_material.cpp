@@ -67,6 +67,20 @@ TYPED_TEST(MaterialTest, TangentIsStressDerivative) {
   EXPECT_LT((c - c.transpose()).norm(), 1e-12 * c.norm());
 }
 
+TYPED_TEST(MaterialTest, StressAloneMatchesStressTangentAndEnergy) {
+  // The residual-only path (stress()) against stress_tangent() and energy(): the same
+  // formulas, so equal to round-off (1e-14 relative), at a finite and a zero strain.
+  for (const Mat3& e : {from_engineering(finite_strain()), Mat3::Zero().eval()}) {
+    Mat3 s, s_full;
+    Mat6 c;
+    Scalar w = 0;
+    ASSERT_TRUE(this->law.stress(e, s, w));
+    ASSERT_TRUE(this->law.stress_tangent(e, s_full, c));
+    EXPECT_LE((s - s_full).norm(), 1e-14 * (1 + s_full.norm()));
+    EXPECT_NEAR(w, this->law.energy(e), 1e-14 * (1 + std::abs(this->law.energy(e))));
+  }
+}
+
 TYPED_TEST(MaterialTest, SmallStrainLimitIsHooke) {
   // At E = 0 both laws have the isotropic Hooke tangent with λ, μ of (E, ν).
   const ElasticConstants k(1.7e8, 0.48, 1.7e3);
@@ -101,6 +115,8 @@ TEST(NeoHookean, RejectsInvertedStrain) {
   Mat6 c;
   // E = -0.5 I gives C = 0: no admissible stress.
   EXPECT_FALSE(law.stress_tangent(-0.5 * Mat3::Identity(), s, c));
+  Scalar w = 0;
+  EXPECT_FALSE(law.stress(-0.5 * Mat3::Identity(), s, w));
   EXPECT_TRUE(std::isinf(law.energy(-0.5 * Mat3::Identity())));
 }
 

@@ -132,13 +132,24 @@ inline bool point_kinematics(const Mat83& grad, const Mat83& u, Mat3& f, Mat3& e
   return f.determinant() > 0;
 }
 
+/// S and W of `law` at E, and ℂ if `c` is given: a residual-only evaluation skips ℂ
+/// (and Neo-Hookean's second det C and logarithm). False where the law rejects E.
+template <class Law>
+bool law_response(const Law& law, const Mat3& e, Mat3& s, Mat6* c, Scalar& w) {
+  if (c == nullptr) return law.stress(e, s, w);
+  if (!law.stress_tangent(e, s, *c)) return false;
+  w = law.energy(e);
+  return true;
+}
+
 /// One point of weight w: energy, force and the upper tangent slabs (see add_point).
 template <class Law>
 bool add_law_point(const Law& law, const Mat83& grad, Scalar w, const Mat83& u, const ElementOutput& out) {
   Mat3 f, e, s;
-  Mat6 c;
-  if (!point_kinematics(grad, u, f, e) || !law.stress_tangent(e, s, c)) return false;
-  out.energy += w * law.energy(e);
+  Mat6 c;  // read by add_point only with a tangent
+  Scalar energy;
+  if (!point_kinematics(grad, u, f, e) || !law_response(law, e, s, out.tangent ? &c : nullptr, energy)) return false;
+  out.energy += w * energy;
   add_point(grad, w, f, s, c, out);
   return true;
 }
@@ -213,12 +224,16 @@ bool stabilized_element(const Law& law, const Law& stab, Scalar phi, const hex8:
   // The two mean-strain terms V W(F̄) − φ V W_s(F̄) share F̄ and B: one point with
   // S = S − φ S_s and ℂ = ℂ − φ ℂ_s.
   Mat3 f, e, s, s_stab;
-  Mat6 c, c_stab;
-  bool ok = hex8_detail::point_kinematics(geo.mean_grad, u, f, e) && law.stress_tangent(e, s, c) &&
-            stab.stress_tangent(e, s_stab, c_stab);
+  Mat6 c, c_stab;  // only with a tangent
+  Scalar w, w_stab;
+  const bool tangent = out.tangent != nullptr;
+  bool ok = hex8_detail::point_kinematics(geo.mean_grad, u, f, e) &&
+            hex8_detail::law_response(law, e, s, tangent ? &c : nullptr, w) &&
+            hex8_detail::law_response(stab, e, s_stab, tangent ? &c_stab : nullptr, w_stab);
   if (ok) {
-    out.energy += geo.volume * (law.energy(e) - phi * stab.energy(e));
-    hex8_detail::add_point(geo.mean_grad, geo.volume, f, s - phi * s_stab, c - phi * c_stab, out);
+    out.energy += geo.volume * (w - phi * w_stab);
+    if (tangent) c -= phi * c_stab;
+    hex8_detail::add_point(geo.mean_grad, geo.volume, f, s - phi * s_stab, c, out);
   }
   for (int q = 0; q < 8; ++q) ok &= hex8_detail::add_law_point(stab, geo.grad[q], phi * geo.dvol[q], u, out);
   hex8_detail::finish_tangent(out);

@@ -28,6 +28,19 @@ public:
     return mu_ * e.trace() - mu_ * log_j + 0.5 * lambda_ * log_j * log_j;
   }
 
+  /// S [Pa] and W [J/m³] without the tangent (residual-only evaluations): one det C
+  /// and one logarithm where energy() and stress_tangent() take two. Returns false,
+  /// leaving s and w unspecified, when det C ≤ 0.
+  bool stress(const Mat3& e, Mat3& s, Scalar& w) const {
+    const Scalar det_minus_one = det_c_minus_one(e);
+    if (!(det_minus_one > -1)) return false;
+    const Scalar log_j = 0.5 * std::log1p(det_minus_one);
+    const Mat3 ci = (2 * e + Mat3::Identity()).inverse();
+    s = mu_ * ci * (2 * e) + lambda_ * log_j * ci;
+    w = mu_ * e.trace() - mu_ * log_j + 0.5 * lambda_ * log_j * log_j;
+    return true;
+  }
+
   /// S [Pa] and ℂ (6×6 Voigt on engineering strain increments). Returns false,
   /// leaving s and c unspecified, when det C ≤ 0.
   bool stress_tangent(const Mat3& e, Mat3& s, Mat6& c) const {

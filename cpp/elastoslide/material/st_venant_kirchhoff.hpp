@@ -22,6 +22,14 @@ public:
     return 0.5 * lambda_ * tr * tr + mu_ * e.squaredNorm();
   }
 
+  /// S [Pa] and W [J/m³] without the tangent (residual-only evaluations). Returns true.
+  bool stress(const Mat3& e, Mat3& s, Scalar& w) const {
+    const Scalar tr = e.trace();
+    s = lambda_ * tr * Mat3::Identity() + 2 * mu_ * e;
+    w = 0.5 * lambda_ * tr * tr + mu_ * e.squaredNorm();
+    return true;
+  }
+
   /// Second Piola–Kirchhoff stress S [Pa] and tangent C (6×6 Voigt, acting on the
   /// engineering strain increment [dE11 dE22 dE33 2dE12 2dE23 2dE31]).
   /// Always admissible: returns true.
