@@ -24,32 +24,26 @@ public:
   Scalar energy(const Mat3& e) const {
     const Scalar det_minus_one = det_c_minus_one(e);
     if (!(det_minus_one > -1)) return INFINITY;
-    const Scalar log_j = 0.5 * std::log1p(det_minus_one);
-    return mu_ * e.trace() - mu_ * log_j + 0.5 * lambda_ * log_j * log_j;
+    return energy(e, 0.5 * std::log1p(det_minus_one));
   }
 
   /// S [Pa] and W [J/m³] without the tangent (residual-only evaluations): one det C
   /// and one logarithm where energy() and stress_tangent() take two. Returns false,
   /// leaving s and w unspecified, when det C ≤ 0.
   bool stress(const Mat3& e, Mat3& s, Scalar& w) const {
-    const Scalar det_minus_one = det_c_minus_one(e);
-    if (!(det_minus_one > -1)) return false;
-    const Scalar log_j = 0.5 * std::log1p(det_minus_one);
-    const Mat3 ci = (2 * e + Mat3::Identity()).inverse();
-    s = mu_ * ci * (2 * e) + lambda_ * log_j * ci;
-    w = mu_ * e.trace() - mu_ * log_j + 0.5 * lambda_ * log_j * log_j;
+    Scalar log_j;
+    Mat3 ci;
+    if (!stress(e, s, log_j, ci)) return false;
+    w = energy(e, log_j);
     return true;
   }
 
   /// S [Pa] and ℂ (6×6 Voigt on engineering strain increments). Returns false,
   /// leaving s and c unspecified, when det C ≤ 0.
   bool stress_tangent(const Mat3& e, Mat3& s, Mat6& c) const {
-    const Scalar det_minus_one = det_c_minus_one(e);
-    if (!(det_minus_one > -1)) return false;
-    const Scalar log_j = 0.5 * std::log1p(det_minus_one);
-    const Mat3 ci = (2 * e + Mat3::Identity()).inverse();
-    // I − C⁻¹ = C⁻¹ (2E): no cancellation at small strain.
-    s = mu_ * ci * (2 * e) + lambda_ * log_j * ci;
+    Scalar log_j;
+    Mat3 ci;
+    if (!stress(e, s, log_j, ci)) return false;
     const Scalar m = mu_ - lambda_ * log_j;
     for (int a = 0; a < 6; ++a) {
       const int i = voigt_i[a], j = voigt_j[a];
@@ -63,6 +57,19 @@ public:
   }
 
 private:
+  Scalar energy(const Mat3& e, Scalar log_j) const { return mu_ * e.trace() - mu_ * log_j + 0.5 * lambda_ * log_j * log_j; }
+
+  /// S with ln J and C⁻¹, which the energy and the tangent reuse; false when det C ≤ 0.
+  bool stress(const Mat3& e, Mat3& s, Scalar& log_j, Mat3& ci) const {
+    const Scalar det_minus_one = det_c_minus_one(e);
+    if (!(det_minus_one > -1)) return false;
+    log_j = 0.5 * std::log1p(det_minus_one);
+    ci = (2 * e + Mat3::Identity()).inverse();
+    // I − C⁻¹ = C⁻¹ (2E): no cancellation at small strain.
+    s = mu_ * ci * (2 * e) + lambda_ * log_j * ci;
+    return true;
+  }
+
   // det C − 1 = tr A + ½((tr A)² − tr A²) + det A with A = 2E, free of cancellation.
   static Scalar det_c_minus_one(const Mat3& e) {
     const Mat3 a = 2 * e;
