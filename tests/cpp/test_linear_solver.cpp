@@ -127,6 +127,27 @@ TEST(LinearSolver, CholmodSolvesSpdGridOperator) {
   EXPECT_GE(solver.factor_nonzeros(), (a.nonZeros() + a.rows()) / 2);
 }
 
+TEST(LinearSolver, CholmodSolvesChainWithLongRangeCouplings) {
+  // A small, thin SPD matrix (simplicial factor): a chain of springs, diagonally
+  // dominant, with a coupling (i, i + 37) at every 5th i, so that some factor columns
+  // have consecutive rows below the diagonal (the contiguous solve path) and others gaps.
+  const Index n = 200;
+  std::vector<Eigen::Triplet<Scalar>> t;
+  for (Index i = 0; i < n; ++i) {
+    t.emplace_back(i, i, 4.0 + 0.01 * i);
+    if (i + 1 < n) t.emplace_back(i, i + 1, -1.0), t.emplace_back(i + 1, i, -1.0);
+    if (i % 5 == 0 && i + 37 < n) t.emplace_back(i, i + 37, -0.5), t.emplace_back(i + 37, i, -0.5);
+  }
+  SparseMatrix a(n, n);
+  a.setFromTriplets(t.begin(), t.end());
+  const VecX b = test_rhs(n);
+  es::CholmodSolver solver;
+  solver.factorize(a);
+  VecX x;
+  solver.solve(b, x);
+  EXPECT_LT(relative_residual(a, x, b), 1e-13);
+}
+
 TEST(LinearSolver, UmfpackSolvesSpdGridOperator) {
   const SparseMatrix a = grid_operator(grid, 0.1);
   const VecX b = test_rhs(a.rows());

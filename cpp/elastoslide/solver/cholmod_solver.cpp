@@ -146,13 +146,25 @@ void CholmodSolver::solve_simplicial(const VecX& b, VecX& x) {
   permuted_.resize(n_);
   Scalar* y = permuted_.data();
   for (Index k = 0; k < n_; ++k) y[k] = b[perm[k]];
+  // A column whose rows below the diagonal are consecutive (a band's, in the DOF order)
+  // is a contiguous axpy / dot product; others are gathered and scattered.
   for (Index j = 0; j < n_; ++j) {
     const Scalar yj = y[j] /= value[start[j]];
-    for (Index t = start[j] + 1; t < start[j] + count[j]; ++t) y[row[t]] -= value[t] * yj;
+    const Index begin = start[j] + 1, end = start[j] + count[j];
+    if (end > begin && row[end - 1] - row[begin] == end - 1 - begin) {
+      Eigen::Map<VecX>(y + row[begin], end - begin) -= yj * Eigen::Map<const VecX>(value + begin, end - begin);
+    } else {
+      for (Index t = begin; t < end; ++t) y[row[t]] -= value[t] * yj;
+    }
   }
   for (Index j = n_ - 1; j >= 0; --j) {
     Scalar yj = y[j];
-    for (Index t = start[j] + 1; t < start[j] + count[j]; ++t) yj -= value[t] * y[row[t]];
+    const Index begin = start[j] + 1, end = start[j] + count[j];
+    if (end > begin && row[end - 1] - row[begin] == end - 1 - begin) {
+      yj -= Eigen::Map<const VecX>(value + begin, end - begin).dot(Eigen::Map<const VecX>(y + row[begin], end - begin));
+    } else {
+      for (Index t = begin; t < end; ++t) yj -= value[t] * y[row[t]];
+    }
     y[j] = yj / value[start[j]];
   }
   x.resize(n_);
