@@ -105,7 +105,23 @@ void CholmodSolver::factorize(const SparseMatrix& a) {
   if (common_.c.status == CHOLMOD_NOT_POSDEF || factor_->minor < factor_->n) {
     throw NotPositiveDefinite(static_cast<Index>(std::min(factor_->minor, factor_->n)), n_);
   }
+  if (!factor_->is_super) mark_consecutive_columns();
   factorized_ = true;
+}
+
+// Which columns of the simplicial factor have their rows below the diagonal in one
+// consecutive run (all of a band's, in the DOF order): solve_simplicial() treats those
+// as contiguous vectors.
+void CholmodSolver::mark_consecutive_columns() {
+  const auto* start = static_cast<const Index*>(factor_->p);
+  const auto* count = static_cast<const Index*>(factor_->nz);
+  const auto* row = static_cast<const Index*>(factor_->i);
+  consecutive_.resize(n_);
+  for (Index j = 0; j < n_; ++j) {
+    bool run = true;
+    for (Index t = start[j] + 2; t < start[j] + count[j] && run; ++t) run = row[t] == row[t - 1] + 1;
+    consecutive_[j] = run;
+  }
 }
 
 void CholmodSolver::solve(const VecX& b, VecX& x) {
@@ -146,12 +162,12 @@ void CholmodSolver::solve_simplicial(const VecX& b, VecX& x) {
   permuted_.resize(n_);
   Scalar* y = permuted_.data();
   for (Index k = 0; k < n_; ++k) y[k] = b[perm[k]];
-  // A column whose rows below the diagonal are consecutive (a band's, in the DOF order)
-  // is a contiguous axpy / dot product; others are gathered and scattered.
+  // Columns of consecutive rows are contiguous axpy / dot products; the others are
+  // gathered and scattered.
   for (Index j = 0; j < n_; ++j) {
     const Scalar yj = y[j] /= value[start[j]];
     const Index begin = start[j] + 1, end = start[j] + count[j];
-    if (end > begin && row[end - 1] - row[begin] == end - 1 - begin) {
+    if (consecutive_[j] && end > begin) {
       Eigen::Map<VecX>(y + row[begin], end - begin) -= yj * Eigen::Map<const VecX>(value + begin, end - begin);
     } else {
       for (Index t = begin; t < end; ++t) y[row[t]] -= value[t] * yj;
@@ -160,7 +176,7 @@ void CholmodSolver::solve_simplicial(const VecX& b, VecX& x) {
   for (Index j = n_ - 1; j >= 0; --j) {
     Scalar yj = y[j];
     const Index begin = start[j] + 1, end = start[j] + count[j];
-    if (end > begin && row[end - 1] - row[begin] == end - 1 - begin) {
+    if (consecutive_[j] && end > begin) {
       yj -= Eigen::Map<const VecX>(value + begin, end - begin).dot(Eigen::Map<const VecX>(y + row[begin], end - begin));
     } else {
       for (Index t = begin; t < end; ++t) yj -= value[t] * y[row[t]];

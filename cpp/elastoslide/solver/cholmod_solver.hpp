@@ -5,6 +5,8 @@
 
 #include <cholmod.h>
 
+#include <vector>
+
 #include "elastoslide/error.hpp"
 #include "elastoslide/solver/linear_solver.hpp"
 
@@ -61,6 +63,7 @@ private:
   cholmod_sparse view(const SparseMatrix& a) const;
   [[noreturn]] void fail(const char* call) const;
   void solve_simplicial(const VecX& b, VecX& x);
+  void mark_consecutive_columns();
 
   Common common_;
   cholmod_factor* factor_ = nullptr;
@@ -68,6 +71,7 @@ private:
   cholmod_dense* y_ = nullptr;  // workspace
   cholmod_dense* e_ = nullptr;  // workspace
   VecX permuted_;               // workspace of solve_simplicial()
+  std::vector<char> consecutive_;  // per simplicial factor column: its rows below the diagonal are j+1, j+2, …
   Index n_ = 0;
   Index nonzeros_ = 0;  // of the analyzed pattern (both triangles)
   Index factor_nonzeros_ = 0;
