@@ -75,6 +75,7 @@ struct NewtonWorkspace {
   // the last ones (columns, a circular buffer of reuse_acceleration_depth).
   VecX x_previous, dx_previous;
   Eigen::MatrixXd x_differences, dx_differences;
+  Eigen::Matrix<Scalar, 8, 8> gram;  // dx_differences' dot products, updated column by column
 };
 
 /// Solves residual(x) = 0 from the initial guess `x` (updated in place). `tangent`
@@ -96,8 +97,9 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
   const int depth = options.reuse_factorization ? std::clamp(options.reuse_acceleration_depth, 0, 8) : 0;
   work.x_differences.resize(x.size(), depth);
   work.dx_differences.resize(x.size(), depth);
-  int stored = 0, next_column = 0;  // Anderson history of the current factor
+  int stored = 0, next_column = 0;  // Anderson history of the current factor: columns 0 … stored−1
   bool have_previous = false;
+  auto forget_history = [&] { stored = next_column = 0, have_previous = false; };
   // Without reuse every iteration factors the tangent at its iterate: assemble it with the
   // first residual. With a reusable factor the first iteration tries that one first.
   bool have_factor = options.reuse_factorization && factor_of_system;
@@ -130,8 +132,7 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
       solver.factorize(tangent);
       ++report.factorizations;
       have_factor = true;
-      stored = 0;  // a new fixed-point map
-      have_previous = false;
+      forget_history();  // a new fixed-point map
     }
     const auto factored = Clock::now();
     solver.solve(r, dx);
@@ -158,10 +159,13 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
     step = dx;
     if (depth > 0) {
       if (have_previous) {
-        work.x_differences.col(next_column) = x - work.x_previous;
-        work.dx_differences.col(next_column) = dx - work.dx_previous;
+        const int c = next_column;
+        work.x_differences.col(c) = x - work.x_previous;
+        work.dx_differences.col(c) = dx - work.dx_previous;
         next_column = (next_column + 1) % depth;
         stored = std::min(stored + 1, depth);
+        for (int i = 0; i < stored; ++i)
+          work.gram(c, i) = work.gram(i, c) = work.dx_differences.col(c).dot(work.dx_differences.col(i));
       }
       work.x_previous = x;
       work.dx_previous = dx;
@@ -169,12 +173,9 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
       if (!fresh && stored > 0) {
         // γ = argmin ‖Δx − D γ‖ (D: the correction differences), by the normal equations
         // (fixed-size storage: no allocation); step = Δx − (X + D) γ.
-        Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8> normal(stored, stored);
+        Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8> normal = work.gram.topLeftCorner(stored, stored);
         Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 8, 1> rhs(stored);
-        for (int i = 0; i < stored; ++i) {
-          rhs[i] = work.dx_differences.col(i).dot(dx);
-          for (int j = 0; j <= i; ++j) normal(i, j) = normal(j, i) = work.dx_differences.col(i).dot(work.dx_differences.col(j));
-        }
+        for (int i = 0; i < stored; ++i) rhs[i] = work.dx_differences.col(i).dot(dx);
         normal.diagonal().array() += 1e-14 * normal.trace();
         const Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, 8, 1> gamma = normal.ldlt().solve(rhs);
         for (int i = 0; i < stored; ++i)
@@ -199,7 +200,7 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
         ++report.rejected_reuses;
         if (report.iterations == 1) energy0 = 0;  // the energy scale comes from a kept correction
       }
-      if (!have_factor) stored = 0, have_previous = false;
+      if (!have_factor) forget_history();
       continue;
     }
     // A full step that lowers ‖r‖ is kept. Otherwise, a line search on the slope
