@@ -6,6 +6,7 @@ positive where they must be); benchmarks are not timed tests, so no speed is ass
 
 import json
 import math
+import os
 import subprocess
 from pathlib import Path
 
@@ -18,7 +19,10 @@ BENCH = Path(__file__).resolve().parents[2] / "build/python/elastoslide_bench"
 def report():
     if not BENCH.is_file():
         pytest.skip(f"{BENCH} is not built (run `make install` first)")
-    done = subprocess.run([str(BENCH), "--quick"], capture_output=True, text=True, timeout=600)
+    # Without the thread settings in its environment (importing elastoslide sets them),
+    # so that the report shows the bench's own.
+    env = {k: v for k, v in os.environ.items() if k not in ("OMP_WAIT_POLICY", "OPENBLAS_THREAD_TIMEOUT")}
+    done = subprocess.run([str(BENCH), "--quick"], capture_output=True, text=True, timeout=600, env=env)
     assert done.returncode == 0, done.stderr
     return json.loads(done.stdout)
 
@@ -40,6 +44,8 @@ def test_machine(report):
     m = report["machine"]
     assert m["nproc"] >= 1
     assert m["compiler"] and m["date"]
+    # The bench sets idle threads that do not spin before its libraries load.
+    assert m["OMP_WAIT_POLICY"] == "passive" and m["OPENBLAS_THREAD_TIMEOUT"] == "20"
 
 
 def test_kernel(report):
@@ -90,7 +96,11 @@ def test_scaling(report):
     cases = scaling["cases"]
     assert [c["mesh"] for c in cases] == ["10x1x1", "20x1x1"]
     assert cases[0]["dofs"] < cases[1]["dofs"]
+    assert scaling["trials"] == 1  # 5 in a full run
     for c in cases:
         assert c["steps"] >= 1 and positive(c["seconds_per_step"])
         assert c["timed_from"] > 0 and c["t_end"] > c["timed_from"]
+        # The reported trial is the median of the trials listed.
+        trials = sorted(c["seconds_per_step_trials"])
+        assert len(trials) == scaling["trials"] and c["seconds_per_step"] == trials[len(trials) // 2]
     assert math.isfinite(scaling["exponent"])
