@@ -51,6 +51,20 @@ CubicSystem cubic() {
   return s;
 }
 
+struct Solved {
+  NewtonReport report;
+  VecX x;
+};
+
+// From x = 0, reference force ‖b‖.
+Solved solve_from_zero(CubicSystem& s, const NewtonOptions& o) {
+  SparseMatrix k = dense_pattern(3);
+  CholmodSolver solver;
+  Solved out{{}, VecX::Zero(3)};
+  out.report = newton_solve(s, out.x, k, solver, s.b.norm(), o);
+  return out;
+}
+
 // r(x) = A x − b, with the tangent the solver factors taken from a script (one matrix
 // per factorization, the last repeated): a stand-in for a tangent that changes between
 // refactorizations, as friction's does.
@@ -70,12 +84,9 @@ struct ScriptedLinearSystem {
 
 TEST(Newton, ConvergesQuadratically) {
   CubicSystem s = cubic();
-  SparseMatrix k = dense_pattern(3);
-  CholmodSolver solver;
   NewtonOptions o;
   o.residual_tolerance = 1e-14;
-  VecX x = VecX::Zero(3);
-  const NewtonReport rep = newton_solve(s, x, k, solver, s.b.norm(), o);
+  const auto [rep, x] = solve_from_zero(s, o);
   ASSERT_TRUE(rep.converged) << rep.failure;
   VecX r;
   s.evaluate(x, r, nullptr);
@@ -95,18 +106,15 @@ TEST(Newton, ConvergesQuadratically) {
 
 TEST(Newton, ModifiedNewtonReachesTheSameSolutionWithFewerFactorizations) {
   CubicSystem s = cubic();
-  SparseMatrix k = dense_pattern(3);
-  CholmodSolver solver;
   NewtonOptions o;
   o.residual_tolerance = 1e-12;
-  VecX newton = VecX::Zero(3);
-  ASSERT_TRUE(newton_solve(s, newton, k, solver, s.b.norm(), o).converged);
+  const Solved newton = solve_from_zero(s, o);
+  ASSERT_TRUE(newton.report.converged);
   o.reuse_factorization = true;
-  VecX modified = VecX::Zero(3);
-  const NewtonReport rep = newton_solve(s, modified, k, solver, s.b.norm(), o);
-  ASSERT_TRUE(rep.converged) << rep.failure;
-  EXPECT_LT((modified - newton).norm(), 1e-10 * newton.norm());
-  EXPECT_LT(rep.factorizations, rep.iterations);
+  const Solved modified = solve_from_zero(s, o);
+  ASSERT_TRUE(modified.report.converged) << modified.report.failure;
+  EXPECT_LT((modified.x - newton.x).norm(), 1e-10 * newton.x.norm());
+  EXPECT_LT(modified.report.factorizations, modified.report.iterations);
 }
 
 TEST(Newton, LineSearchStaysOutOfTheInadmissibleRegion) {
@@ -115,10 +123,7 @@ TEST(Newton, LineSearchStaysOutOfTheInadmissibleRegion) {
   // converges.
   CubicSystem s = cubic();
   s.barrier = 1.6;
-  SparseMatrix k = dense_pattern(3);
-  CholmodSolver solver;
-  VecX x = VecX::Zero(3);
-  const NewtonReport rep = newton_solve(s, x, k, solver, s.b.norm(), NewtonOptions{});
+  const auto [rep, x] = solve_from_zero(s, NewtonOptions{});
   ASSERT_TRUE(rep.converged) << rep.failure;
   EXPECT_GT(rep.backtracks, 0);
   EXPECT_LE(x[0], s.barrier);
