@@ -899,13 +899,13 @@ int run(int argc, char** argv) {
 /// default each pool's idle threads spin after their work (OpenBLAS's for 2^28 cycles,
 /// ~0.1 s), slowing the other: at 160×8×8 an assembly after a factorization took twice as
 /// long. Both libraries read their settings when they load, so the bench sets them (as
-/// the Python package does, python/elastoslide/__init__.py) and runs itself again; a value
-/// set by the caller is kept.
+/// the Python package does, python/elastoslide/__init__.py) and runs itself again, unless
+/// both are set already (values set by the caller are kept; setting both avoids the
+/// re-execution, e.g. under valgrind).
 void exec_with_thread_environment(char** argv) {
-  if (std::getenv("ELASTOSLIDE_BENCH_REEXEC") != nullptr) return;
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr && std::getenv("OPENBLAS_THREAD_TIMEOUT") != nullptr) return;
   setenv("OMP_WAIT_POLICY", "passive", 0);
   setenv("OPENBLAS_THREAD_TIMEOUT", "20", 0);  // 2^20 cycles, ~0.4 ms
-  setenv("ELASTOSLIDE_BENCH_REEXEC", "1", 1);
   execv("/proc/self/exe", argv);  // returns only if it failed: run with the environment as it is
 }
 
