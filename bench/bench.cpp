@@ -200,17 +200,17 @@ struct Divisions {
 //   K += Bᵀ(ℂB), upper  48 slabs (8 rows × 1 column) × 6 FMA × 8 rows   2304 FMA   4608
 //   geometric, upper    w S 9; ∇N(wS) 72 FMA; 36 dots of 3 (5 flops); 36×3 adds  441
 //   sum, material-independent                                          7576
-// plus the law's stress_tangent() and energy():
+// plus the law's response() with ℂ (S, W and the tangent):
 //   St. Venant–Kirchhoff: S = λ tr E I + 2μE and ℂ diagonal 19, W 24        43
-//   Neo-Hookean: det C − 1 twice 2×47; C⁻¹ (2E + I, cofactor inverse) 54;
+//   Neo-Hookean: one det C − 1 47; C⁻¹ (2E + I, cofactor inverse) 54;
 //                S = μC⁻¹(2E) + λ ln J C⁻¹ 91; μ − λ ln J 2; ℂ 21 entries × 7 147;
-//                W 9; the ½ of ln J twice 2 (log1p itself not counted)       399
+//                W 9; the ½ of ln J 1 (log1p itself not counted)            351
 // Per element: plain 8 points; stabilized 9 points (the mean-strain point once, with
 // S − φS_s and ℂ − φℂ_s: 18 + 72 + 3 flops more) and 10 law evaluations. The upper
 // tangent slabs are 61 % of the count; the lower triangle is mirrored, not computed.
 constexpr double point_flops_common = 7576;
 constexpr double point_flops_svk = 43;
-constexpr double point_flops_neo_hookean = 399;
+constexpr double point_flops_neo_hookean = 351;
 constexpr double stabilized_fusion_flops = 93;
 
 double element_flops(bool plain, double law_flops) {

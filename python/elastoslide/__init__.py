@@ -12,7 +12,7 @@ import os
 # 2^28 cycles, ~0.1 s), slowing the other: at 160x8x8 an assembly after a factorization
 # took twice as long. Both libraries read these once, when they load, so they are set
 # before the core (and numpy's OpenBLAS) is imported; a value the user set is kept. The
-# benchmark (bench/bench.cpp, thread_environment) sets the same.
+# benchmark (bench/bench.cpp, exec_with_thread_environment) sets the same.
 os.environ.setdefault("OMP_WAIT_POLICY", "passive")
 os.environ.setdefault("OPENBLAS_THREAD_TIMEOUT", "20")  # 2^20 cycles, ~0.4 ms
 

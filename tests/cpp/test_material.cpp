@@ -67,17 +67,21 @@ TYPED_TEST(MaterialTest, TangentIsStressDerivative) {
   EXPECT_LT((c - c.transpose()).norm(), 1e-12 * c.norm());
 }
 
-TYPED_TEST(MaterialTest, StressAloneMatchesStressTangentAndEnergy) {
-  // The residual-only path (stress()) against stress_tangent() and energy(): the same
-  // formulas, so equal to round-off (1e-14 relative), at a finite and a zero strain.
+TYPED_TEST(MaterialTest, ResponseMatchesStressTangentAndEnergy) {
+  // response() without ℂ (the residual-only path) and with it, against stress_tangent()
+  // and energy(): the same formulas, so equal to round-off (1e-14 relative), at a finite
+  // and a zero strain.
   for (const Mat3& e : {from_engineering(finite_strain()), Mat3::Zero().eval()}) {
-    Mat3 s, s_full;
-    Mat6 c;
-    Scalar w = 0;
-    ASSERT_TRUE(this->law.stress(e, s, w));
-    ASSERT_TRUE(this->law.stress_tangent(e, s_full, c));
-    EXPECT_LE((s - s_full).norm(), 1e-14 * (1 + s_full.norm()));
-    EXPECT_NEAR(w, this->law.energy(e), 1e-14 * (1 + std::abs(this->law.energy(e))));
+    Mat3 s, s_with_c, s_full;
+    Mat6 c, c_full;
+    Scalar w = 0, w_with_c = 0;
+    ASSERT_TRUE(this->law.response(e, s, w, nullptr));
+    ASSERT_TRUE(this->law.response(e, s_with_c, w_with_c, &c));
+    ASSERT_TRUE(this->law.stress_tangent(e, s_full, c_full));
+    const Scalar w_full = this->law.energy(e);
+    for (const Mat3* si : {&s, &s_with_c}) EXPECT_LE((*si - s_full).norm(), 1e-14 * (1 + s_full.norm()));
+    for (Scalar wi : {w, w_with_c}) EXPECT_NEAR(wi, w_full, 1e-14 * (1 + std::abs(w_full)));
+    EXPECT_LE((c - c_full).norm(), 1e-14 * c_full.norm());
   }
 }
 
@@ -116,7 +120,7 @@ TEST(NeoHookean, RejectsInvertedStrain) {
   // E = -0.5 I gives C = 0: no admissible stress.
   EXPECT_FALSE(law.stress_tangent(-0.5 * Mat3::Identity(), s, c));
   Scalar w = 0;
-  EXPECT_FALSE(law.stress(-0.5 * Mat3::Identity(), s, w));
+  EXPECT_FALSE(law.response(-0.5 * Mat3::Identity(), s, w, nullptr));
   EXPECT_TRUE(std::isinf(law.energy(-0.5 * Mat3::Identity())));
 }
 

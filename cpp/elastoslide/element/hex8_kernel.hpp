@@ -132,23 +132,13 @@ inline bool point_kinematics(const Mat83& grad, const Mat83& u, Mat3& f, Mat3& e
   return f.determinant() > 0;
 }
 
-/// S and W of `law` at E, and ℂ if `c` is given: a residual-only evaluation skips ℂ
-/// (and Neo-Hookean's second det C and logarithm). False where the law rejects E.
-template <class Law>
-bool law_response(const Law& law, const Mat3& e, Mat3& s, Mat6* c, Scalar& w) {
-  if (c == nullptr) return law.stress(e, s, w);
-  if (!law.stress_tangent(e, s, *c)) return false;
-  w = law.energy(e);
-  return true;
-}
-
 /// One point of weight w: energy, force and the upper tangent slabs (see add_point).
 template <class Law>
 bool add_law_point(const Law& law, const Mat83& grad, Scalar w, const Mat83& u, const ElementOutput& out) {
   Mat3 f, e, s;
   Mat6 c;  // read by add_point only with a tangent
   Scalar energy;
-  if (!point_kinematics(grad, u, f, e) || !law_response(law, e, s, out.tangent ? &c : nullptr, energy)) return false;
+  if (!point_kinematics(grad, u, f, e) || !law.response(e, s, energy, out.tangent ? &c : nullptr)) return false;
   out.energy += w * energy;
   add_point(grad, w, f, s, c, out);
   return true;
@@ -228,8 +218,7 @@ bool stabilized_element(const Law& law, const Law& stab, Scalar phi, const hex8:
   Scalar w, w_stab;
   const bool tangent = out.tangent != nullptr;
   bool ok = hex8_detail::point_kinematics(geo.mean_grad, u, f, e) &&
-            hex8_detail::law_response(law, e, s, tangent ? &c : nullptr, w) &&
-            hex8_detail::law_response(stab, e, s_stab, tangent ? &c_stab : nullptr, w_stab);
+            law.response(e, s, w, tangent ? &c : nullptr) && stab.response(e, s_stab, w_stab, tangent ? &c_stab : nullptr);
   if (ok) {
     out.energy += geo.volume * (w - phi * w_stab);
     if (tangent) c -= phi * c_stab;

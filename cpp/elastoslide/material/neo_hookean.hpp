@@ -27,48 +27,38 @@ public:
     return energy(e, 0.5 * std::log1p(det_minus_one));
   }
 
-  /// S [Pa] and W [J/m³] without the tangent (residual-only evaluations): one det C
-  /// and one logarithm where energy() and stress_tangent() take two. Returns false,
-  /// leaving s and w unspecified, when det C ≤ 0.
-  bool stress(const Mat3& e, Mat3& s, Scalar& w) const {
-    Scalar log_j;
-    Mat3 ci;
-    if (!stress(e, s, log_j, ci)) return false;
+  /// S [Pa], W [J/m³] and, if `c` is given, ℂ (6×6 Voigt on engineering strain
+  /// increments), from one det C, one logarithm and one C⁻¹; residual-only evaluations
+  /// pass no `c`. Returns false, leaving the outputs unspecified, when det C ≤ 0.
+  bool response(const Mat3& e, Mat3& s, Scalar& w, Mat6* c) const {
+    const Scalar det_minus_one = det_c_minus_one(e);
+    if (!(det_minus_one > -1)) return false;
+    const Scalar log_j = 0.5 * std::log1p(det_minus_one);
+    const Mat3 ci = (2 * e + Mat3::Identity()).inverse();
+    // I − C⁻¹ = C⁻¹ (2E): no cancellation at small strain.
+    s = mu_ * ci * (2 * e) + lambda_ * log_j * ci;
     w = energy(e, log_j);
-    return true;
-  }
-
-  /// S [Pa] and ℂ (6×6 Voigt on engineering strain increments). Returns false,
-  /// leaving s and c unspecified, when det C ≤ 0.
-  bool stress_tangent(const Mat3& e, Mat3& s, Mat6& c) const {
-    Scalar log_j;
-    Mat3 ci;
-    if (!stress(e, s, log_j, ci)) return false;
+    if (!c) return true;
     const Scalar m = mu_ - lambda_ * log_j;
     for (int a = 0; a < 6; ++a) {
       const int i = voigt_i[a], j = voigt_j[a];
       for (int b = a; b < 6; ++b) {
         const int k = voigt_i[b], l = voigt_j[b];
-        c(a, b) = lambda_ * ci(i, j) * ci(k, l) + m * (ci(i, k) * ci(j, l) + ci(i, l) * ci(j, k));
-        c(b, a) = c(a, b);
+        (*c)(a, b) = lambda_ * ci(i, j) * ci(k, l) + m * (ci(i, k) * ci(j, l) + ci(i, l) * ci(j, k));
+        (*c)(b, a) = (*c)(a, b);
       }
     }
     return true;
   }
 
+  /// S and ℂ (see response()); false when det C ≤ 0.
+  bool stress_tangent(const Mat3& e, Mat3& s, Mat6& c) const {
+    Scalar w;
+    return response(e, s, w, &c);
+  }
+
 private:
   Scalar energy(const Mat3& e, Scalar log_j) const { return mu_ * e.trace() - mu_ * log_j + 0.5 * lambda_ * log_j * log_j; }
-
-  /// S with ln J and C⁻¹, which the energy and the tangent reuse; false when det C ≤ 0.
-  bool stress(const Mat3& e, Mat3& s, Scalar& log_j, Mat3& ci) const {
-    const Scalar det_minus_one = det_c_minus_one(e);
-    if (!(det_minus_one > -1)) return false;
-    log_j = 0.5 * std::log1p(det_minus_one);
-    ci = (2 * e + Mat3::Identity()).inverse();
-    // I − C⁻¹ = C⁻¹ (2E): no cancellation at small strain.
-    s = mu_ * ci * (2 * e) + lambda_ * log_j * ci;
-    return true;
-  }
 
   // det C − 1 = tr A + ½((tr A)² − tr A²) + det A with A = 2E, free of cancellation.
   static Scalar det_c_minus_one(const Mat3& e) {

@@ -22,24 +22,25 @@ public:
     return 0.5 * lambda_ * tr * tr + mu_ * e.squaredNorm();
   }
 
-  /// S [Pa] and W [J/m³] without the tangent (residual-only evaluations). Returns true.
-  bool stress(const Mat3& e, Mat3& s, Scalar& w) const {
-    const Scalar tr = e.trace();
-    s = lambda_ * tr * Mat3::Identity() + 2 * mu_ * e;
-    w = 0.5 * lambda_ * tr * tr + mu_ * e.squaredNorm();
+  /// Second Piola–Kirchhoff stress S [Pa], W [J/m³] and, if `c` is given, the tangent
+  /// ℂ (6×6 Voigt, acting on the engineering strain increment [dE11 dE22 dE33 2dE12
+  /// 2dE23 2dE31]); residual-only evaluations pass no `c`. Always admissible: true.
+  bool response(const Mat3& e, Mat3& s, Scalar& w, Mat6* c) const {
+    s = lambda_ * e.trace() * Mat3::Identity() + 2 * mu_ * e;
+    w = energy(e);
+    if (c) {
+      c->setZero();
+      c->topLeftCorner<3, 3>().setConstant(lambda_);
+      c->topLeftCorner<3, 3>().diagonal().array() += 2 * mu_;
+      c->bottomRightCorner<3, 3>().diagonal().setConstant(mu_);
+    }
     return true;
   }
 
-  /// Second Piola–Kirchhoff stress S [Pa] and tangent C (6×6 Voigt, acting on the
-  /// engineering strain increment [dE11 dE22 dE33 2dE12 2dE23 2dE31]).
-  /// Always admissible: returns true.
+  /// S and ℂ (see response()). Returns true.
   bool stress_tangent(const Mat3& e, Mat3& s, Mat6& c) const {
-    s = lambda_ * e.trace() * Mat3::Identity() + 2 * mu_ * e;
-    c.setZero();
-    c.topLeftCorner<3, 3>().setConstant(lambda_);
-    c.topLeftCorner<3, 3>().diagonal().array() += 2 * mu_;
-    c.bottomRightCorner<3, 3>().diagonal().setConstant(mu_);
-    return true;
+    Scalar w;
+    return response(e, s, w, &c);
   }
 
 private:

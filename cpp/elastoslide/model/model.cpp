@@ -142,7 +142,7 @@ Evaluation Model::evaluate(const NodeArray& displacement, const LoadState& loads
       if (eq >= 0) residual[eq] -= f_ext(n, i);
     }
   if (tangent) {
-    buf.positions = mesh_.nodes + displacement;
+    // buf.positions: x = X + u, set by external_forces() whenever there are couples.
     for (std::size_t c = 0; c < couples_.size(); ++c)
       couples_[c].for_each_load_stiffness(buf.positions, loads.couple_moments[c], [&](Index a, int i, Index b, int j, Scalar v) {
         const Index row = dofs_.equation(a, i), col = dofs_.equation(b, j);

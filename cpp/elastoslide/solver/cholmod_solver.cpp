@@ -109,16 +109,16 @@ void CholmodSolver::factorize(const SparseMatrix& a) {
   factorized_ = true;
 }
 
-// Which columns of the simplicial factor have their rows below the diagonal in one
-// consecutive run (all of a band's, in the DOF order): solve_simplicial() treats those
-// as contiguous vectors.
+// Which columns of the simplicial factor have rows below the diagonal, all in one
+// consecutive run (a band's, in the DOF order): solve_simplicial() treats those as
+// contiguous vectors.
 void CholmodSolver::mark_consecutive_columns() {
   const auto* start = static_cast<const Index*>(factor_->p);
   const auto* count = static_cast<const Index*>(factor_->nz);
   const auto* row = static_cast<const Index*>(factor_->i);
   consecutive_.resize(n_);
   for (Index j = 0; j < n_; ++j) {
-    bool run = true;
+    bool run = count[j] > 1;
     for (Index t = start[j] + 2; t < start[j] + count[j] && run; ++t) run = row[t] == row[t - 1] + 1;
     consecutive_[j] = run;
   }
@@ -167,7 +167,7 @@ void CholmodSolver::solve_simplicial(const VecX& b, VecX& x) {
   for (Index j = 0; j < n_; ++j) {
     const Scalar yj = y[j] /= value[start[j]];
     const Index begin = start[j] + 1, end = start[j] + count[j];
-    if (consecutive_[j] && end > begin) {
+    if (consecutive_[j]) {
       Eigen::Map<VecX>(y + row[begin], end - begin) -= yj * Eigen::Map<const VecX>(value + begin, end - begin);
     } else {
       for (Index t = begin; t < end; ++t) y[row[t]] -= value[t] * yj;
@@ -176,7 +176,7 @@ void CholmodSolver::solve_simplicial(const VecX& b, VecX& x) {
   for (Index j = n_ - 1; j >= 0; --j) {
     Scalar yj = y[j];
     const Index begin = start[j] + 1, end = start[j] + count[j];
-    if (consecutive_[j] && end > begin) {
+    if (consecutive_[j]) {
       yj -= Eigen::Map<const VecX>(value + begin, end - begin).dot(Eigen::Map<const VecX>(y + row[begin], end - begin));
     } else {
       for (Index t = begin; t < end; ++t) yj -= value[t] * y[row[t]];

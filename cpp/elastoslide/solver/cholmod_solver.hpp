@@ -71,7 +71,7 @@ private:
   cholmod_dense* y_ = nullptr;  // workspace
   cholmod_dense* e_ = nullptr;  // workspace
   VecX permuted_;               // workspace of solve_simplicial()
-  std::vector<char> consecutive_;  // per simplicial factor column: its rows below the diagonal are j+1, j+2, …
+  std::vector<char> consecutive_;  // per simplicial factor column: rows below the diagonal, consecutive
   Index n_ = 0;
   Index nonzeros_ = 0;  // of the analyzed pattern (both triangles)
   Index factor_nonzeros_ = 0;
