@@ -169,6 +169,9 @@ void define_simulation(py::module_& m) {
              d["factored_u"] = p.u;
              d["factored_v"] = p.v;
              d["factored_reaction_normal"] = p.reaction_normal;
+             std::vector<Scalar> drag;  // the friction iterates' drags, (X, Z) per contact point
+             for (const Vec2& l : p.drag) drag.insert(drag.end(), {l[0], l[1]});
+             d["factored_drag"] = drag;
              return d;
            },
            "The checkpoint state (free-DOF vectors, time, step size, energy account, and where the "
@@ -203,6 +206,11 @@ void define_simulation(py::module_& m) {
               p.u = d["factored_u"].cast<VecX>();
               p.v = d["factored_v"].cast<VecX>();
               p.reaction_normal = d["factored_reaction_normal"].cast<std::vector<Scalar>>();
+              if (d.contains("factored_drag")) {
+                const auto drag = d["factored_drag"].cast<std::vector<Scalar>>();
+                if (drag.size() % 2) throw InputError("the checkpoint's friction iterates are malformed");
+                for (std::size_t k = 0; k < drag.size(); k += 2) p.drag.emplace_back(drag[k], drag[k + 1]);
+              }
             }
             sim.restore(st);
           },

@@ -1,7 +1,8 @@
 // newton_solve on small systems with known solutions: quadratic convergence of Newton,
 // modified Newton's factor reuse, the line search at an inadmissible region, and the
 // Anderson history restarting with each new factor (a linear 2×2 system, where
-// Anderson mixing of two corrections of one fixed factor is exact).
+// Anderson mixing of two corrections of one fixed factor is exact), and the watchdog's
+// non-monotone steps over the kink of the friction law and back from diverging steps.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -156,4 +157,76 @@ TEST(Newton, AndersonHistoryRestartsWithEachFactor) {
   EXPECT_EQ(rep.iterations, 5);
   EXPECT_LT(rep.residual_norms.back(), 1e-13 * rep.residual_norms.front());
   EXPECT_LT((x - s.a.ldlt().solve(s.b)).norm(), 1e-13);
+}
+
+namespace {
+
+// One contact point of the paper's law in 1D: r(x) = c (x − x*) + μN φ_ε(x), φ = x/ε
+// inside |x| ≤ ε, sign(x) beyond (its slope jumps from 0 to 1/ε at the kink).
+struct KinkSystem {
+  Scalar c = 1, bound = 1, epsilon = 1e-3, target = 0.9995;
+  bool evaluate(const VecX& x, VecX& r, SparseMatrix* k) {
+    const bool inside = std::abs(x[0]) <= epsilon;
+    r.resize(1);
+    r[0] = c * (x[0] - target) + bound * (inside ? x[0] / epsilon : std::copysign(1.0, x[0]));
+    if (k) k->valuePtr()[0] = c + (inside ? bound / epsilon : 0.0);
+    return true;
+  }
+};
+
+// r(x) = atan(x): full Newton steps from |x| > 1.39 grow without bound.
+struct ArctanSystem {
+  bool evaluate(const VecX& x, VecX& r, SparseMatrix* k) {
+    r = x.array().atan().matrix();
+    if (k) k->valuePtr()[0] = 1 / (1 + x[0] * x[0]);
+    return true;
+  }
+};
+
+template <class System>
+Solved solve_1d(System& s, Scalar x0, int nonmonotone_steps) {
+  SparseMatrix k = dense_pattern(1);
+  CholmodSolver solver;
+  NewtonOptions o;
+  o.residual_tolerance = 1e-13;
+  o.nonmonotone_steps = nonmonotone_steps;
+  Solved out{{}, VecX::Constant(1, x0)};
+  out.report = newton_solve(s, out.x, k, solver, 1.0, o);
+  return out;
+}
+
+}  // namespace
+
+TEST(Newton, WatchdogStepsCrossTheKinkOfTheFrictionLaw) {
+  // From the slip side (x = 0.5) the solution sticks just inside the kink, at
+  // x = c x*/(c + μN/ε) = 9.985e-4 < ε. The full step lands inside |x| ≤ ε with a larger
+  // residual (1.5 from 0.5); a line search creeps towards the kink at 0.9 per iteration
+  // and stagnates (the W5 soft gait's steps); the watchdog keeps the step and converges
+  // from there in one more.
+  KinkSystem s;
+  const Solved monotone = solve_1d(s, 0.5, 0);
+  EXPECT_FALSE(monotone.report.converged);
+  EXPECT_NE(monotone.report.failure.find("stagnated"), std::string::npos) << monotone.report.failure;
+  const Solved watchdog = solve_1d(s, 0.5, 2);
+  ASSERT_TRUE(watchdog.report.converged) << watchdog.report.failure;
+  EXPECT_NEAR(watchdog.x[0], s.c * s.target / (s.c + s.bound / s.epsilon), 1e-15);
+  EXPECT_EQ(watchdog.report.iterations, 2);
+  EXPECT_EQ(watchdog.report.backtracks, 0);
+}
+
+TEST(Newton, WatchdogReturnsWhenTheFullStepsDiverge) {
+  // From x = 2 the full Newton steps of atan grow (‖r‖ 1.107 → 1.295 → 1.499): after two
+  // watchdog steps Newton returns to x = 2 and takes the line search's step from there,
+  // the one a monotone Newton takes first, and converges to 0.
+  ArctanSystem s;
+  const Solved monotone = solve_1d(s, 2.0, 0);
+  const Solved watchdog = solve_1d(s, 2.0, 2);
+  ASSERT_TRUE(monotone.report.converged) << monotone.report.failure;
+  ASSERT_TRUE(watchdog.report.converged) << watchdog.report.failure;
+  EXPECT_LT(std::abs(watchdog.x[0]), 1e-13);
+  const auto& n = watchdog.report.residual_norms;
+  ASSERT_GE(n.size(), 4u);
+  EXPECT_GT(n[1], n[0]);
+  EXPECT_GT(n[2], n[1]);
+  EXPECT_EQ(n[3], monotone.report.residual_norms[1]);
 }

@@ -140,7 +140,11 @@ def test_program_II_with_equal_moment_vectors_is_snake_like_and_keeps_its_centre
     _, w = plots.centreline_deflection(res)
     k = int(np.argmax(np.abs(w).max(axis=1)))
     assert np.abs(w[k]).max() > 1e-6
-    assert np.sum(np.diff(np.sign(w[k, 1:-1])) != 0) == 1
+    # The centre lies on the symmetry axis (w = 0 there, to round-off): count the sign
+    # changes of the deflections that are not.
+    inner = w[k, 1:-1]
+    signs = np.sign(inner[np.abs(inner) > 1e-9 * np.abs(inner).max()])
+    assert np.sum(np.diff(signs) != 0) == 1
 
 
 def test_program_II_with_equal_bending_moments_crawls_sideways():

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <cmath>
 
+#include "elastoslide/contact/friction_iterate.hpp"
 #include "elastoslide/error.hpp"
 #include "elastoslide/model/static_solver.hpp"
 #include "elastoslide/time/local_error.hpp"
@@ -152,7 +153,28 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
   last_normal_ = normal;
   last_damping_.resize(contact_->nodes().size());
   for (std::size_t c = 0; c < contact_->nodes().size(); ++c) {
-    const ContactPointFriction fr = friction_at(*plane_, normal[c], contact_velocity(v, c));
+    const Vec2 vc = contact_velocity(v, c);
+    ContactPointFriction fr;
+    if (iterating_) {
+      const auto& eq = contact_equations_[c];
+      if (tangent) {
+        // r: the point's own stiffness in velocity units, from the mass and a tenth of the
+        // tangent's diagonal (its neighbours give way: the point's stiffness is below the
+        // diagonal); measured on W1 and W5, any r in [M/(βh²), K_aa + M/(βh²)] converges.
+        Scalar k = 0;
+        int n = 0;
+        for (int i = 0; i < 2; ++i)
+          if (eq[i] >= 0) k += tangent->valuePtr()[contact_slots_[c][3 * i]], ++n;
+        contact_stiffness_[c] = n ? k / n : 0;  // includes tangent_scale
+      }
+      const Scalar r = (0.1 * contact_stiffness_[c] + drag_mass_scale_ * model_->nodal_masses()[contact_->nodes()[c]]) /
+                       (tangent_scale * velocity_scale);
+      const FrictionIterate it = drags_.evaluate(c, plane_->mu * std::max(normal[c], Scalar(0)), plane_->epsilon, r, vc,
+                                                 iterate_fraction_);
+      fr = {-it.drag, it.damping};
+    } else {
+      fr = friction_at(*plane_, normal[c], vc);
+    }
     last_damping_[c] = fr.damping;
     const auto& eq = contact_equations_[c];
     for (int i = 0; i < 2; ++i) {
@@ -301,6 +323,17 @@ struct Simulation::NewmarkSystem {
     theta = sim.rotation_.angle(frame->u, midpoint ? sim.mid_u_ : x);
     return std::abs(theta) > 1e-12;
   }
+  // The friction forces as Newton's own iterates (friction_iterate.hpp).
+  void step_fraction(Scalar alpha) { sim.iterate_fraction_ = alpha; }
+  void accept_iterate() {
+    if (sim.iterating_) sim.drags_.accept();
+  }
+  void save_iterate() {
+    if (sim.iterating_) sim.drags_.save();
+  }
+  void restore_iterate() {
+    if (sim.iterating_) sim.drags_.restore();
+  }
   void to_factor_frame(VecX& r) const { sim.rotation_.rotate(r, -theta); }
   void from_factor_frame(VecX& dx) const { sim.rotation_.rotate(dx, theta); }
   void record(const VecX& u, const VecX& v, Scalar load_time, Scalar tangent_scale, Scalar mass_scale) {
@@ -314,8 +347,20 @@ struct Simulation::NewmarkSystem {
     p.u = u;
     p.v = v;
     p.reaction_normal = sim.reaction_normal_;
+    p.drag = sim.iterating_ ? sim.drags_.accepted_drags() : std::vector<Vec2>{};
   }
 };
+
+void Simulation::start_friction_iterates(const VecX& friction, Scalar mass_scale) {
+  iterating_ = options_.friction_iterates && contact_ && plane_->law == FrictionLaw::paper;
+  iterate_fraction_ = 0;
+  if (!iterating_) return;
+  drag_mass_scale_ = mass_scale;
+  std::vector<Vec2> drags(contact_equations_.size());
+  for (std::size_t c = 0; c < drags.size(); ++c) drags[c] = -contact_velocity(friction, c);  // λ = −f_C
+  drags_.start(drags);
+  contact_stiffness_.resize(drags.size(), 0);
+}
 
 bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
   const IntegratorParameters& p = options_.integrator;
@@ -338,10 +383,26 @@ bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
   const Scalar held = factored_.step_size;
   const bool reusable = held > 0 && std::abs(held * held / (h * h) - 1) <= options_.newton.reuse_contraction;
   inverted_element_ = -1;
+  start_friction_iterates(friction_, midpoint ? 0.5 * system.cm : (1 - p.alpha_m) * system.cm);
   newton_solve(system, x_, tangent_, *solver_, reference, options_.newton, reusable, report, newton_work_);
+  const bool iterated = iterating_;
+  iterating_ = false;
   if (report.factorizations > 0) std::swap(factored_, evaluated_);
   if (!report.converged) return false;
   system.kinematics(x_);
+  if (iterated && !midpoint) {
+    // The step-end state carries the law's own friction at its velocity (within Newton's
+    // tolerance of the iterates'), as a state restored from a checkpoint does.
+    for (std::size_t c = 0; c < contact_equations_.size(); ++c) {
+      const ContactPointFriction fr = friction_at(*plane_, last_normal_[c], contact_velocity(vel_, c));
+      const auto& eq = contact_equations_[c];
+      for (int i = 0; i < 2; ++i) {
+        if (eq[i] < 0) continue;
+        g_[eq[i]] += fric_[eq[i]] - fr.force[i];
+        fric_[eq[i]] = fr.force[i];
+      }
+    }
+  }
   // The midpoint rule's Newton saw the midpoint: evaluate the step-end state once.
   if (midpoint && !evaluate(x_, vel_, step_loads_, g_, nullptr, 1, 0, &fric_)) {
     report.failure = "the step-end state inverts an element";
@@ -518,8 +579,17 @@ void Simulation::restore(const SimulationState& s) {
     // mode; set from the state below).
     reaction_normal_ = p.reaction_normal;
     VecX residual;
+    if (!p.drag.empty()) {
+      require(contact_ && p.drag.size() == contact_->nodes().size(), "the checkpoint's friction iterates are malformed");
+      iterating_ = true;  // the damping the factor was made with: that of these drags
+      iterate_fraction_ = 0;
+      drag_mass_scale_ = p.mass_scale;
+      drags_.start(p.drag);
+      contact_stiffness_.resize(p.drag.size(), 0);
+    }
     const bool admissible = evaluate(p.u, p.v, loads_at(p.load_time), residual, &tangent_, p.tangent_scale,
                                      p.velocity_scale, nullptr);
+    iterating_ = false;
     require(admissible, "the checkpoint's factored tangent point inverts an element");
     add_mass(tangent_, p.mass_scale);
     solver_->factorize(tangent_);

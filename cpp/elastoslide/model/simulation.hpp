@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "elastoslide/contact/friction_iterate.hpp"
 #include "elastoslide/contact/rough_plane.hpp"
 #include "elastoslide/loads/time_program.hpp"
 #include "elastoslide/model/model.hpp"
@@ -62,6 +63,10 @@ struct SimulationOptions {
   }();
   StepControlOptions steps;
   LinearSolverKind linear_solver = LinearSolverKind::automatic;
+  /// Newton carries the friction forces as iterates of their own (friction_iterate.hpp;
+  /// the paper law only); false: Newton on the displacements alone, the law evaluated at
+  /// each iterate's velocity. Both converge to the same step.
+  bool friction_iterates = true;
 };
 
 /// Energy account since the start [J]: numerical = external_work + active_work −
@@ -99,6 +104,7 @@ struct TangentPoint {
   Scalar tangent_scale = 1, velocity_scale = 0, mass_scale = 0;  ///< s (K + c C) + m M
   VecX u, v;             ///< free DOFs
   std::vector<Scalar> reaction_normal;  ///< N_a of "reaction" mode then (else unused)
+  std::vector<Vec2> drag;  ///< the friction iterates' drags λ_a then [N] (empty: none)
 };
 
 /// Everything a run needs to continue exactly where it stopped (a checkpoint).
@@ -180,6 +186,9 @@ private:
   void factor_mass_and_set_acceleration();
   void update_reaction_normal(const VecX& u, const VecX& a, const LoadState& loads);
   Vec2 contact_velocity(const VecX& v, std::size_t c) const;
+  /// Newton's friction iterates for a step from the friction forces f_C (the mass part
+  /// of the step matrix is mass_scale · M): on with friction_iterates and the paper law.
+  void start_friction_iterates(const VecX& friction, Scalar mass_scale);
 
   std::unique_ptr<Model> model_;
   /// The body's rotation about Y, by which a reused factor is turned with a spinning body
@@ -224,6 +233,13 @@ private:
   NewtonReport report_;
   std::vector<Scalar> last_normal_;  // N_a used at the last evaluation
   std::vector<Mat2> last_damping_;   // −∂f_C/∂v per contact point at the last evaluation
+  // Newton's friction iterates (friction_iterate.hpp), while iterating_: the fraction of
+  // the correction an evaluation tries, the step matrix's mass scale, and per contact
+  // point its tangent's diagonal at the last tangent evaluation (for the augmentation r).
+  FrictionIterates drags_;
+  bool iterating_ = false;
+  Scalar iterate_fraction_ = 0, drag_mass_scale_ = 0;
+  std::vector<Scalar> contact_stiffness_;
   Index inverted_element_ = -1;      // the element that made the last inadmissible evaluation so
 };
 

@@ -17,6 +17,12 @@
 /// a correction with a reused factor P of the tangent at state x_f is R P⁻¹ Rᵀ r, R the
 /// rotation from x_f to x. An objective tangent turns with the body, K(R x) = R K(x) Rᵀ,
 /// so a spinning body keeps its factor.
+///
+/// A system may also carry iterates of its own besides x (friction forces,
+/// friction_iterate.hpp), with methods
+///   void step_fraction(Scalar alpha);  // the next evaluation tries x + α Δx
+///   void accept_iterate();             // the last evaluation's point is the iterate
+///   void save_iterate(); void restore_iterate();  // for the watchdog's return
 
 #include <algorithm>
 #include <chrono>
@@ -63,6 +69,14 @@ struct NewtonOptions {
   /// secant model of the change of the tangent since P, like GMRES on the linear part)
   /// saves corrections where the friction terms have moved away from P (B1: 10 % fewer).
   int reuse_acceleration_depth = 5;
+  /// Watchdog (Chamberlain, Powell, Lemaréchal & Pedersen, Math. Prog. Study 16 (1982)):
+  /// full Newton steps that raise ‖r‖ are kept up to this many times in a row; if none
+  /// gets below the residual where they began, Newton returns there and line-searches
+  /// that iteration's direction (and takes no more such steps in this solve). A contact
+  /// point that a step takes across the kink of the friction law, or into rest, raises
+  /// ‖r‖ although the next step from there converges; a line search would creep over the
+  /// kink in steps of 10 % (the W5 soft gait: 30 iterations at 0.9 contraction). 0: off.
+  int nonmonotone_steps = 2;
 };
 
 /// Whether System has the factor-frame methods above.
@@ -71,6 +85,12 @@ struct has_factor_frame : std::false_type {};
 template <class System>
 struct has_factor_frame<System, std::void_t<decltype(std::declval<System&>().factor_frame(std::declval<const VecX&>()))>>
     : std::true_type {};
+
+/// Whether System carries iterates of its own (the methods above).
+template <class System, class = void>
+struct has_own_iterate : std::false_type {};
+template <class System>
+struct has_own_iterate<System, std::void_t<decltype(std::declval<System&>().accept_iterate())>> : std::true_type {};
 
 struct NewtonReport {
   bool converged = false;
@@ -102,6 +122,7 @@ struct NewtonWorkspace {
   // Anderson acceleration: the previous iterate and correction, and the differences of
   // the last ones (columns, a circular buffer of reuse_acceleration_depth).
   VecX x_previous, dx_previous;
+  VecX reference_x, reference_r, reference_dx;  // the watchdog's return point and its direction
   Eigen::MatrixXd x_differences, dx_differences;
   Eigen::Matrix<Scalar, 8, 8> gram;  // dx_differences' dot products, updated column by column
 };
@@ -127,16 +148,26 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
   work.dx_differences.resize(x.size(), depth);
   int stored = 0, next_column = 0;  // Anderson history of the current factor: columns 0 … stored−1
   bool have_previous = false;
+  int watching = 0;           // watchdog steps since the return point (−1: none allowed any more)
+  Scalar reference_norm = 0;  // ‖r‖ there
+  auto fraction = [&](Scalar alpha) {
+    if constexpr (has_own_iterate<System>::value) system.step_fraction(alpha);
+  };
+  auto accept = [&] {
+    if constexpr (has_own_iterate<System>::value) system.accept_iterate();
+  };
   auto forget_history = [&] { stored = next_column = 0, have_previous = false; };
   // Without reuse every iteration factors the tangent at its iterate: assemble it with the
   // first residual. With a reusable factor the first iteration tries that one first.
   bool have_factor = options.reuse_factorization && factor_of_system;
   bool tangent_at_x = !have_factor;
+  fraction(0);
   if (!system.evaluate(x, r, tangent_at_x ? &tangent : nullptr)) {
     report.failure = "the initial guess is inadmissible (an element with det F <= 0)";
     report.inadmissible = true;
     return;
   }
+  accept();
   const Scalar tolerance = options.residual_tolerance * (options.scale_by_initial_residual ? std::max(reference_force, r.norm()) : reference_force);
   Scalar energy0 = 0;
   for (;;) {
@@ -159,9 +190,13 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
       return;
     }
     const bool fresh = !have_factor;  // a Newton direction, from the tangent at x
-    if (fresh && !tangent_at_x && !system.evaluate(x, r, &tangent)) {
-      report.failure = "the iterate became inadmissible";  // not reached: x was admissible
-      return;
+    if (fresh && !tangent_at_x) {
+      fraction(0);
+      if (!system.evaluate(x, r, &tangent)) {
+        report.failure = "the iterate became inadmissible";  // not reached: x was admissible
+        return;
+      }
+      accept();
     }
     const auto start = Clock::now();
     if (fresh) {
@@ -195,11 +230,13 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
     if (report.iterations > 1 &&
         (energy <= options.energy_tolerance * energy0 || dx.norm() <= options.increment_tolerance * x.norm())) {
       x += dx;
+      fraction(1);
       if (!system.evaluate(x, r, nullptr)) {
         report.failure = "the last correction made an element inadmissible";
         report.inadmissible = true;
         return;
       }
+      accept();
       report.residual_norms.push_back(r.norm());
       break;
     }
@@ -233,6 +270,7 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
       // Modified Newton step with a factor of an earlier tangent: kept if it lowers ‖r‖;
       // the factor is kept while each such step contracts ‖r‖ by reuse_contraction.
       trial = x + step;
+      fraction(1);
       const bool admissible = system.evaluate(trial, r_trial, nullptr) && std::isfinite(r_trial.squaredNorm());
       const Scalar trial_norm = admissible ? r_trial.norm() : norm;
       // Half the iteration budget spent on one factor: refactor, so that a slow but
@@ -243,6 +281,7 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
       if (admissible && trial_norm < norm) {
         x = trial;
         r = r_trial;
+        accept();
       } else {
         ++report.rejected_reuses;
         if (report.iterations == 1) energy0 = 0;  // the energy scale comes from a kept correction
@@ -250,23 +289,65 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
       if (!have_factor) forget_history();
       continue;
     }
-    // A full step that lowers ‖r‖ is kept. Otherwise, a line search on the slope
-    // s(α) = Δx·r(x + αΔx) (Crisfield; Bonet & Wood §7.6), which for a conservative
-    // system is dΠ/dα: α moves to the secant zero of s until |s| ≤ ½|s(0)|. An
-    // inadmissible trial (det F ≤ 0) halves α.
+    bool full_known = false, full_admissible = false;  // the full step from x, evaluated in r_trial
+    if (watching >= 0) {
+      // The full step: kept if it gets below the residual of the return point (or of x),
+      // or as a watchdog step; otherwise back to the return point, if any, for the search.
+      trial = x + dx;
+      fraction(1);
+      const bool admissible = system.evaluate(trial, r_trial, nullptr) && std::isfinite(r_trial.squaredNorm());
+      full_known = true;
+      full_admissible = admissible;
+      bool keep = admissible && r_trial.norm() < (watching > 0 ? reference_norm : norm);
+      if (keep) {
+        watching = 0;
+      } else if (admissible && watching < options.nonmonotone_steps) {
+        if (watching == 0) {
+          work.reference_x = x;
+          work.reference_r = r;
+          work.reference_dx = dx;
+          reference_norm = norm;
+          if constexpr (has_own_iterate<System>::value) system.save_iterate();
+        }
+        ++watching;
+        keep = true;
+      } else if (watching > 0) {
+        x = work.reference_x;
+        r = work.reference_r;
+        dx = work.reference_dx;
+        if constexpr (has_own_iterate<System>::value) system.restore_iterate();
+        watching = -1;
+        full_known = false;
+      }
+      if (keep) {
+        x = trial;
+        r = r_trial;
+        accept();
+        // A watchdog step's tangent is a poor model: the next iteration refactors.
+        have_factor = options.reuse_factorization && watching == 0;
+        continue;
+      }
+    }
+    // A line search on the slope s(α) = Δx·r(x + αΔx) (Crisfield; Bonet & Wood §7.6),
+    // which for a conservative system is dΠ/dα: α moves to the secant zero of s until
+    // |s| ≤ ½|s(0)|. An inadmissible trial (det F ≤ 0) halves α.
+    const Scalar current = r.norm();
     const Scalar s0 = dx.dot(r);
     Scalar alpha = 1;
     bool accepted = false;
     for (int k = 0; k <= options.max_backtracks; ++k) {
       trial = x + alpha * dx;
-      if (!system.evaluate(trial, r_trial, nullptr) || !std::isfinite(r_trial.squaredNorm())) {
+      const bool known = k == 0 && full_known;
+      if (!known) fraction(alpha);
+      if (known ? !full_admissible
+                : !system.evaluate(trial, r_trial, nullptr) || !std::isfinite(r_trial.squaredNorm())) {
         alpha *= 0.5;
         ++report.backtracks;
         continue;
       }
       accepted = true;
       // Accept a full step that lowers the residual; otherwise look along Δx.
-      if (k == 0 && r_trial.norm() < norm) break;
+      if (k == 0 && r_trial.norm() < current) break;
       const Scalar s = dx.dot(r_trial);
       // Accept: slope small enough, still descending (no minimum before α), or not a descent direction.
       if (std::abs(s) <= 0.5 * std::abs(s0) || s * s0 > 0 || s0 >= 0 || k == options.max_backtracks) break;
@@ -280,6 +361,7 @@ void newton_solve(System& system, VecX& x, SparseMatrix& tangent, LinearSolver& 
     }
     x = trial;
     r = r_trial;
+    accept();
     // Plain Newton factors the next tangent; modified Newton keeps this factor, unless
     // the line search had to shorten the step (the tangent is then a poor model).
     have_factor = options.reuse_factorization && alpha == 1;
