@@ -382,3 +382,23 @@ TEST(PaperLikeRun, IncrementalSchemeDriftsFromNewton) {
 }
 
 }  // namespace
+
+TEST(StepControl, AdaptiveStepsLandOnTheLoadsKinks) {
+  // A trapezoid pulse at the tail (corners at 5, 15, 35, 45 ms): an error estimate from
+  // two accelerations cannot see a corner inside a step, so the steps end on each corner
+  // (Program I's CoM history: 4.4 % from its reference straddling them, 1.8 % landing).
+  const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 10, 2, 2);
+  DynamicLoads loads;
+  loads.gravity = g;
+  loads.couples = {SectionCouple(mesh, mesh.face_set("tail"))};
+  loads.couple_programs = {std::make_shared<Trapezoid>(0.01, 0.02, 0.01, 0.005, 1.2e-3)};
+  Simulation sim(mesh, StVenantKirchhoff(paper), ElementTechnology::stabilized,
+                 FloorSpec{RoughPlane(1.0, 1e-4, NormalPressure::weight)}, loads, SimulationOptions{});
+  sim.initialize(nullptr, nullptr);
+  sim.advance(0.05);
+  for (Scalar corner : {0.005, 0.015, 0.035, 0.045}) {
+    Scalar nearest = INFINITY;
+    for (const StepRecord& s : sim.steps()) nearest = std::min(nearest, std::abs(s.time - corner));
+    EXPECT_LE(nearest, 1e-12) << "corner at " << corner << " s";
+  }
+}

@@ -33,6 +33,7 @@ public:
   const std::vector<Scalar>& stations() const { return stations_; }
   /// M_a at the stations at time t into `moments` [N·m].
   void sample(Scalar t, std::vector<Scalar>& moments) const { field_->sample(t, stations_, moments); }
+  Scalar next_kink(Scalar t) const { return field_->next_kink(t); }
   Scalar centroid() const { return centroid_; }            ///< X̄ [m]
   Scalar second_moment() const { return second_moment_; }  ///< I [m⁴]
 

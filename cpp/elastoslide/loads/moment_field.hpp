@@ -16,6 +16,9 @@ public:
   virtual ~MomentField() = default;
   /// M_a(z_k, t) for every station z_k [m] into `out` (resized to z.size()).
   virtual void sample(Scalar t, const std::vector<Scalar>& z, std::vector<Scalar>& out) const = 0;
+  /// The first time after t at which the field's time history has a kink, or +∞
+  /// (TimeProgram::next_kink).
+  virtual Scalar next_kink(Scalar) const { return INFINITY; }
 };
 
 using Field = std::shared_ptr<const MomentField>;
@@ -25,6 +28,7 @@ class UniformField final : public MomentField {
 public:
   explicit UniformField(Program program);
   void sample(Scalar t, const std::vector<Scalar>& z, std::vector<Scalar>& out) const override;
+  Scalar next_kink(Scalar t) const override { return program_->next_kink(t); }
 
 private:
   Program program_;
@@ -39,6 +43,7 @@ public:
   /// envelope is given.
   TravellingWave(Scalar amplitude, Scalar period, Scalar wavelength, Scalar phase, Program envelope);
   void sample(Scalar t, const std::vector<Scalar>& z, std::vector<Scalar>& out) const override;
+  Scalar next_kink(Scalar t) const override { return envelope_->next_kink(t); }  // the wave itself is smooth
 
 private:
   Scalar amplitude_, period_, wavelength_, phase_;

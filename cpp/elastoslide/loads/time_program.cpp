@@ -24,6 +24,16 @@ PiecewiseLinear::PiecewiseLinear(std::vector<Scalar> times, std::vector<Scalar> 
     require(i == 0 || times_[i] > times_[i - 1],
             "a piecewise-linear program needs strictly increasing times (point " + std::to_string(i) + ")");
   }
+  // Slopes of the segments, with the constant continuations (slope 0) at both ends.
+  const std::size_t n = times_.size();
+  std::vector<Scalar> slope(n + 1, 0.0);
+  Scalar largest = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    slope[i] = (values_[i] - values_[i - 1]) / (times_[i] - times_[i - 1]);
+    largest = std::max(largest, std::abs(slope[i]));
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::abs(slope[i + 1] - slope[i]) > 0.1 * largest) kinks_.push_back(times_[i]);
 }
 
 Scalar PiecewiseLinear::value(Scalar t) const {
@@ -32,6 +42,23 @@ Scalar PiecewiseLinear::value(Scalar t) const {
   const std::size_t k = std::upper_bound(times_.begin(), times_.end(), t) - times_.begin();
   const Scalar w = (t - times_[k - 1]) / (times_[k] - times_[k - 1]);
   return (1 - w) * values_[k - 1] + w * values_[k];
+}
+
+namespace {
+
+// The first kink c of p with c + offset > t: p's own kinks, shifted by offset, strictly
+// after t also where t − offset rounds below a kink that c + offset rounds back to t.
+Scalar kink_after(const TimeProgram& p, Scalar t, Scalar offset) {
+  Scalar c = p.next_kink(t - offset);
+  while (c + offset <= t) c = p.next_kink(c);
+  return c + offset;
+}
+
+}  // namespace
+
+Scalar PiecewiseLinear::next_kink(Scalar t) const {
+  const auto k = std::upper_bound(kinks_.begin(), kinks_.end(), t);
+  return k == kinks_.end() ? INFINITY : *k;
 }
 
 namespace {
@@ -65,6 +92,12 @@ Scalar Trapezoid::value(Scalar t) const {
   return 0;
 }
 
+Scalar Trapezoid::next_kink(Scalar t) const {
+  for (Scalar corner : {start_, start_ + rise_, start_ + rise_ + hold_, start_ + rise_ + hold_ + fall_})
+    if (corner > t) return corner;
+  return INFINITY;
+}
+
 PulseTrain::PulseTrain(Program pulse, Scalar period, int count)
     : pulse_(std::move(pulse)), period_(period), count_(count) {
   require(pulse_ != nullptr, "a pulse train needs a pulse program");
@@ -77,6 +110,15 @@ Scalar PulseTrain::value(Scalar t) const {
   const Scalar k = std::floor(t / period_);
   if (count_ > 0 && k >= count_) return pulse_->value(t - (count_ - 1) * period_);
   return pulse_->value(t - k * period_);
+}
+
+Scalar PulseTrain::next_kink(Scalar t) const {
+  if (t < 0) return std::min(pulse_->next_kink(t), Scalar(0));
+  const Scalar k = std::floor(t / period_);
+  if (count_ > 0 && k >= count_) return kink_after(*pulse_, t, (count_ - 1) * period_);  // the last pulse runs on
+  // Within period k: the pulse's next kink, or the start of the next pulse, if any.
+  const Scalar next_pulse = count_ == 0 || k + 1 < count_ ? (k + 1) * period_ : INFINITY;
+  return std::min(kink_after(*pulse_, t, k * period_), next_pulse);
 }
 
 Sine::Sine(Scalar amplitude, Scalar period, Scalar phase) : amplitude_(amplitude), period_(period), phase_(phase) {
@@ -96,6 +138,14 @@ Scalar SumProgram::value(Scalar t) const {
   for (const Program& p : terms_) v += p->value(t);
   return v;
 }
+
+Scalar SumProgram::next_kink(Scalar t) const {
+  Scalar next = INFINITY;
+  for (const Program& p : terms_) next = std::min(next, p->next_kink(t));
+  return next;
+}
+
+Scalar ScaledShifted::next_kink(Scalar t) const { return kink_after(*program_, t, shift_); }
 
 ScaledShifted::ScaledShifted(Program program, Scalar factor, Scalar shift)
     : program_(std::move(program)), factor_(factor), shift_(shift) {

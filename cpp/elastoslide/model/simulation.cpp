@@ -510,8 +510,11 @@ void Simulation::advance(Scalar t_end) {
   int rejections = 0;
   Scalar first_try = 0;  // the first attempt of the current step [s]
   while (time_ < t_end - 1e-12 * std::max(Scalar(1), std::abs(t_end))) {
-    const Scalar remaining = t_end - time_;
     const Scalar planned = controller_.next();
+    // Adaptive steps land on the loads' kinks too (TimeProgram::next_kink); fixed ones
+    // are the user's.
+    const Scalar target = options_.steps.adaptive ? std::min(t_end, next_load_kink(time_ + 1e-9 * planned)) : t_end;
+    const Scalar remaining = target - time_;
     Scalar h = std::min(planned, remaining);
     // Land on the target: take a remainder within round-off of one step whole, and split
     // one that would leave a sliver in two.
@@ -558,6 +561,14 @@ void Simulation::advance(Scalar t_end) {
   }
   time_ = std::max(time_, t_end);
   timings_.total_seconds += seconds_since(start);
+}
+
+Scalar Simulation::next_load_kink(Scalar t) const {
+  Scalar next = INFINITY;
+  for (const Program& p : loads_.couple_programs) next = std::min(next, p->next_kink(t));
+  for (const Program& p : loads_.nodal_programs) next = std::min(next, p->next_kink(t));
+  for (const ActiveMoment& m : loads_.active_moments) next = std::min(next, m.next_kink(t));
+  return next;
 }
 
 SimulationState Simulation::state() const {

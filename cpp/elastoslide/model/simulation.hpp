@@ -186,6 +186,8 @@ private:
   void factor_mass_and_set_acceleration();
   void update_reaction_normal(const VecX& u, const VecX& a, const LoadState& loads);
   Vec2 contact_velocity(const VecX& v, std::size_t c) const;
+  /// The first kink of any load's time program after t (TimeProgram::next_kink) [s].
+  Scalar next_load_kink(Scalar t) const;
   /// Newton's friction iterates for a step from the friction forces f_C (the mass part
   /// of the step matrix is mass_scale · M): on with friction_iterates and the paper law.
   void start_friction_iterates(const VecX& friction, Scalar mass_scale);
