@@ -45,3 +45,22 @@ TEST(PlaneRotation, ClampedNodesTakeNoPart) {
   EXPECT_TRUE(PlaneRotation(mesh, dofs).empty());
   EXPECT_EQ(PlaneRotation(mesh, dofs).angle(VecX::Zero(dofs.num_free()), VecX::Ones(dofs.num_free())), 0.0);
 }
+
+TEST(PlaneRotation, AngleGradientMatchesCentralDifferences) {
+  const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 4, 2, 1);
+  const DofMap dofs(mesh.num_nodes(), {});
+  const PlaneRotation rotation(mesh, dofs);
+  const Index n = dofs.num_free();
+  const VecX from = 1e-3 * VecX::Random(n);
+  VecX to = 1e-2 * VecX::Random(n);
+  VecX analytic;
+  rotation.angle_gradient(from, to, analytic);
+  VecX fd(n);
+  for (Index k = 0; k < n; ++k) {
+    VecX p = to, m = to;
+    p[k] += 1e-7;
+    m[k] -= 1e-7;
+    fd[k] = (rotation.angle(from, p) - rotation.angle(from, m)) / 2e-7;
+  }
+  EXPECT_LT((analytic - fd).norm(), 1e-7 * fd.norm());
+}

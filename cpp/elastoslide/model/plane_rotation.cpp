@@ -11,23 +11,41 @@ PlaneRotation::PlaneRotation(const HexMesh& mesh, const DofMap& dofs) {
   }
 }
 
-Scalar PlaneRotation::angle(const VecX& from, const VecX& to) const {
-  if (nodes_.empty()) return 0;
-  Scalar px = 0, pz = 0, qx = 0, qz = 0;
+// The fit's sums: the centres p, q and Σ a × b, Σ a · b of the centred positions.
+PlaneRotation::Fit PlaneRotation::fit(const VecX& from, const VecX& to) const {
+  Fit f;
   for (const Node& n : nodes_) {
-    px += n.X + from[n.x], pz += n.Z + from[n.z];
-    qx += n.X + to[n.x], qz += n.Z + to[n.z];
+    f.px += n.X + from[n.x], f.pz += n.Z + from[n.z];
+    f.qx += n.X + to[n.x], f.qz += n.Z + to[n.z];
   }
   const Scalar count = static_cast<Scalar>(nodes_.size());
-  px /= count, pz /= count, qx /= count, qz /= count;
-  Scalar sine = 0, cosine = 0;
+  f.px /= count, f.pz /= count, f.qx /= count, f.qz /= count;
   for (const Node& n : nodes_) {
-    const Scalar ax = n.X + from[n.x] - px, az = n.Z + from[n.z] - pz;
-    const Scalar bx = n.X + to[n.x] - qx, bz = n.Z + to[n.z] - qz;
-    sine += az * bx - ax * bz;
-    cosine += ax * bx + az * bz;
+    const Scalar ax = n.X + from[n.x] - f.px, az = n.Z + from[n.z] - f.pz;
+    const Scalar bx = n.X + to[n.x] - f.qx, bz = n.Z + to[n.z] - f.qz;
+    f.sine += az * bx - ax * bz;
+    f.cosine += ax * bx + az * bz;
   }
-  return std::atan2(sine, cosine);
+  return f;
+}
+
+Scalar PlaneRotation::angle(const VecX& from, const VecX& to) const {
+  if (nodes_.empty()) return 0;
+  const Fit f = fit(from, to);
+  return std::atan2(f.sine, f.cosine);
+}
+
+void PlaneRotation::angle_gradient(const VecX& from, const VecX& to, VecX& gradient) const {
+  gradient.setZero(to.size());
+  if (nodes_.empty()) return;
+  const Fit f = fit(from, to);
+  // The centred a sum to zero, so q's centring drops out of ∂(Σ a × b)/∂to and ∂(Σ a · b)/∂to.
+  const Scalar r2 = f.sine * f.sine + f.cosine * f.cosine;
+  for (const Node& n : nodes_) {
+    const Scalar ax = n.X + from[n.x] - f.px, az = n.Z + from[n.z] - f.pz;
+    gradient[n.x] = (f.cosine * az - f.sine * ax) / r2;
+    gradient[n.z] = (-f.cosine * ax - f.sine * az) / r2;
+  }
 }
 
 void PlaneRotation::rotate(VecX& v, Scalar theta) const {

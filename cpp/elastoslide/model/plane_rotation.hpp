@@ -25,6 +25,9 @@ public:
   /// θ [rad] ∈ (−π, π] of the fit from the configuration with free displacements `from`
   /// to the one with `to`.
   Scalar angle(const VecX& from, const VecX& to) const;
+  /// ∂θ/∂to of angle(from, to) into `gradient` (size of `to`; zero off the fitted nodes'
+  /// in-plane components) [rad/m].
+  void angle_gradient(const VecX& from, const VecX& to, VecX& gradient) const;
   /// v ← R(θ) v on each node's in-plane pair (Y components unchanged).
   void rotate(VecX& v, Scalar theta) const;
 
@@ -33,6 +36,10 @@ private:
     Index x, z;       // free equations of the X and Z components
     Scalar X, Z;      // reference position [m]
   };
+  struct Fit {
+    Scalar px = 0, pz = 0, qx = 0, qz = 0, sine = 0, cosine = 0;
+  };
+  Fit fit(const VecX& from, const VecX& to) const;
   std::vector<Node> nodes_;
 };
 

@@ -478,6 +478,7 @@ void Simulation::advance(Scalar t_end) {
         time_ += h;
         steps_.push_back({time_, h, report.iterations, report.factorizations, ratio, rejections});
         rejections = 0;
+        if (step_callback_) step_callback_();
         continue;
       }
       ++rejections;
@@ -497,6 +498,22 @@ void Simulation::advance(Scalar t_end) {
   }
   time_ = std::max(time_, t_end);
   timings_.total_seconds += seconds_since(start);
+}
+
+void Simulation::step_jacobian(SparseMatrix& jacobian, std::vector<Mat2>& damping) {
+  const IntegratorParameters& p = options_.integrator;
+  require(p.scheme == TimeScheme::newmark, "step sensitivities need an integrator of the alpha family "
+                                           "('bossak', 'hht' or 'trapezoidal')");
+  require(!contact_ || plane_->normal_pressure == NormalPressure::weight,
+          "step sensitivities need normal_pressure = 'weight' (the 'reaction' normal force lags a step)");
+  require(!steps_.empty(), "step_jacobian() needs an accepted step");
+  const Scalar h = steps_.back().dt, w = 1 - p.alpha_f;
+  if (jacobian.nonZeros() != model_->assembler().pattern().nonZeros()) jacobian = model_->assembler().pattern();
+  VecX residual(u_.size());
+  require(evaluate(u_, v_, step_loads_, residual, &jacobian, w, p.gamma / (p.beta * h), nullptr),
+          "the accepted state inverts an element");
+  add_mass(jacobian, (1 - p.alpha_m) / (p.beta * h * h));
+  damping = last_damping_;
 }
 
 SimulationState Simulation::state() const {

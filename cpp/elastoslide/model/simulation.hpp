@@ -12,6 +12,7 @@
 /// exactly, so output times are hit.
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -160,6 +161,29 @@ public:
   /// the uninterrupted run's.
   void restore(const SimulationState& state);
 
+  // For forward sensitivities (control/forward_sensitivity.hpp): a hook after each step
+  // and the exact linearization of the step equation at the accepted state.
+
+  /// Called after each accepted step, the state being the step's end (steps().back() its
+  /// record); an empty function removes it.
+  void set_step_callback(std::function<void()> callback) { step_callback_ = std::move(callback); }
+  /// The Jacobian ∂r/∂u_{n+1} of the last accepted step's equation of the α-family at the
+  /// current (converged) state, (1 − α_m) M/(βh²) + (1 − α_f)[K + (γ/(βh)) C] with h =
+  /// steps().back().dt, K including the follower couples' load stiffness and C = −∂f_C/∂v
+  /// the friction tangent, into `jacobian` (a copy of model().assembler().pattern());
+  /// `damping` receives C's 2×2 block at each contact point (contact()'s order). Counted
+  /// in timings() as a tangent evaluation. InputError for the midpoint and incremental
+  /// schemes and for the lagging "reaction" normal force.
+  void step_jacobian(SparseMatrix& jacobian, std::vector<Mat2>& damping);
+  /// Free equations of each contact point's (X, Z) components (−1: held), contact()'s order.
+  const std::vector<std::array<Index, 2>>& contact_equations() const { return contact_equations_; }
+  /// The consistent mass on the free DOFs (the pattern of model().assembler()).
+  const SparseMatrix& mass() const { return mass_; }
+  const SimulationOptions& options() const { return options_; }
+  /// The current displacement and velocity on the free DOFs [m], [m/s].
+  const VecX& free_displacement() const { return u_; }
+  const VecX& free_velocity() const { return v_; }
+
 private:
   struct NewmarkSystem;
   LoadState loads_at(Scalar t) const;
@@ -225,6 +249,7 @@ private:
   std::vector<Scalar> last_normal_;  // N_a used at the last evaluation
   std::vector<Mat2> last_damping_;   // −∂f_C/∂v per contact point at the last evaluation
   Index inverted_element_ = -1;      // the element that made the last inadmissible evaluation so
+  std::function<void()> step_callback_;  // set_step_callback()
 };
 
 }  // namespace elastoslide

@@ -1,0 +1,100 @@
+#include "elastoslide/control/forward_sensitivity.hpp"
+
+namespace elastoslide {
+
+ForwardSensitivity::ForwardSensitivity(Simulation& sim, const ControlledLoads& controls, VecX theta)
+    : sim_(sim), controls_(controls), theta_(std::move(theta)), solver_(make_linear_solver(sim.options().linear_solver)) {
+  const IntegratorParameters& p = sim.options().integrator;
+  require(p.scheme == TimeScheme::newmark, "gradients need an integrator of the alpha family "
+                                           "('bossak', 'hht' or 'trapezoidal')");
+  require(theta_.size() == controls.size(), "the sensitivities need one value per control parameter");
+  unit_.couple_moments.assign(sim.model().couples().size(), 0.0);
+  unit_.nodal_load_factors.assign(sim.model().nodal_loads().size(), 0.0);
+  unit_.active_moments.resize(sim.model().active_moments().size());
+}
+
+void ForwardSensitivity::load_gradient() {
+  const Model& model = sim_.model();
+  const Index n = model.dofs().num_free(), np = controls_.size();
+  const Scalar t = sim_.time();
+  controls_.couple_gradient(t, static_cast<Index>(model.couples().size()), couple_gradient_);
+  const bool active = !controls_.waves().empty();
+  if (active) controls_.active_gradient(theta_, t, model.active_moments(), active_gradient_);
+  model.displacement_from_free(sim_.free_displacement(), LoadState{}, u_full_);
+  g_theta_.setZero(n, np);
+  for (Index j = 0; j < np; ++j) {
+    for (std::size_t k = 0; k < unit_.couple_moments.size(); ++k)
+      unit_.couple_moments[k] = couple_gradient_(static_cast<Index>(k), j);
+    VecX col = VecX::Zero(n);
+    if (couple_gradient_.col(j).any()) {
+      model.external_forces(u_full_, unit_).swap(f_ext_);
+      col -= model.free_from_displacement(f_ext_);
+    }
+    if (active) {
+      bool any = false;
+      for (std::size_t k = 0; k < unit_.active_moments.size(); ++k) {
+        const Eigen::VectorXd row = active_gradient_[k].row(j).transpose();
+        unit_.active_moments[k].assign(row.data(), row.data() + row.size());
+        any = any || row.any();
+      }
+      if (any) {
+        model.active_forces(u_full_, unit_, f_active_);
+        col += model.free_from_displacement(f_active_);
+      }
+      for (auto& m : unit_.active_moments) m.clear();
+    }
+    g_theta_.col(j) = col;
+  }
+}
+
+void ForwardSensitivity::start() {
+  const Index n = sim_.model().dofs().num_free(), np = controls_.size();
+  su_.setZero(n, np);
+  sv_.setZero(n, np);
+  load_gradient();
+  // M a₀ = −G₀ with u₀, v₀ independent of θ: M S_a = −∂G/∂θ, and S_G = ∂G/∂θ.
+  const auto mass_solver = make_linear_solver(LinearSolverKind::cholmod);
+  mass_solver->factorize(sim_.mass());
+  sa_.resize(n, np);
+  for (Index j = 0; j < np; ++j) {
+    column_ = -g_theta_.col(j);
+    mass_solver->solve(column_, solution_);
+    sa_.col(j) = solution_;
+  }
+  sg_ = g_theta_;
+}
+
+void ForwardSensitivity::step() {
+  const IntegratorParameters& p = sim_.options().integrator;
+  const Scalar h = sim_.steps().back().dt;
+  const Scalar cm = 1 / (p.beta * h * h), w = 1 - p.alpha_f;
+  sim_.step_jacobian(jacobian_, damping_);
+  solver_->factorize(jacobian_);
+  load_gradient();
+
+  sa0_ = -cm * (su_ + h * sv_) - (0.5 / p.beta - 1) * sa_;
+  sv0_ = sv_ + h * (1 - p.gamma) * sa_ + (h * p.gamma) * sa0_;
+  // C S_v⁰: the friction tangent acts on each contact point's (X, Z) pair.
+  rhs_ = w * g_theta_ + p.alpha_f * sg_;
+  const auto& equations = sim_.contact_equations();
+  for (std::size_t c = 0; c < equations.size(); ++c)
+    for (int i = 0; i < 2; ++i) {
+      if (equations[c][i] < 0) continue;
+      for (int k = 0; k < 2; ++k)
+        if (equations[c][k] >= 0) rhs_.row(equations[c][i]) += (w * damping_[c](i, k)) * sv0_.row(equations[c][k]);
+    }
+  const SparseMatrix& mass = sim_.mass();
+  rhs_ += mass * ((1 - p.alpha_m) * sa0_ + p.alpha_m * sa_);
+  const Index np = controls_.size();
+  for (Index j = 0; j < np; ++j) {
+    column_ = -rhs_.col(j);
+    solver_->solve(column_, solution_);
+    su_.col(j) = solution_;
+  }
+  // The new S_G from the step equation itself (no separate K and C needed).
+  sg_ = -(mass * ((1 - p.alpha_m) * (sa0_ + cm * su_) + p.alpha_m * sa_) + p.alpha_f * sg_) / w;
+  sa_ = sa0_ + cm * su_;
+  sv_ = sv0_ + (p.gamma / (p.beta * h)) * su_;
+}
+
+}  // namespace elastoslide

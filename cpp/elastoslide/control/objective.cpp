@@ -1,0 +1,124 @@
+#include "elastoslide/control/objective.hpp"
+
+#include <cmath>
+
+#include "elastoslide/error.hpp"
+#include "elastoslide/model/plane_rotation.hpp"
+
+namespace elastoslide {
+
+namespace {
+
+// The centre of mass in the plane (X, Z) of free displacements u [m].
+Vec2 plane_com(const Model& model, const VecX& u) {
+  const VecX& m = model.nodal_masses();
+  Vec2 c = Vec2::Zero();
+  for (Index n = 0; n < model.mesh().num_nodes(); ++n)
+    for (int i = 0; i < 2; ++i) {
+      const Index eq = model.dofs().equation(n, 2 * i);
+      c[i] += m[n] * (model.mesh().nodes(n, 2 * i) + (eq >= 0 ? u[eq] : 0.0));
+    }
+  return c / model.total_mass();
+}
+
+// gradient += Σ_n (m_n / M) (w_X ∂/∂u_nX + w_Z ∂/∂u_nZ): the derivative of w · c.
+void add_com_gradient(const Model& model, const Vec2& w, VecX& gradient) {
+  const VecX& m = model.nodal_masses();
+  for (Index n = 0; n < model.mesh().num_nodes(); ++n)
+    for (int i = 0; i < 2; ++i) {
+      const Index eq = model.dofs().equation(n, 2 * i);
+      if (eq >= 0) gradient[eq] += w[i] * m[n] / model.total_mass();
+    }
+}
+
+}  // namespace
+
+ObjectiveKind parse_objective_kind(const std::string& name) {
+  for (ObjectiveKind k : {ObjectiveKind::com_displacement, ObjectiveKind::distance_to_target, ObjectiveKind::heading,
+                          ObjectiveKind::effort})
+    if (name == objective_kind_name(k)) return k;
+  throw InputError("unknown objective term '" + name +
+                   "': choose 'com_displacement', 'distance_to_target', 'heading' or 'effort'");
+}
+
+const char* objective_kind_name(ObjectiveKind kind) {
+  switch (kind) {
+    case ObjectiveKind::com_displacement: return "com_displacement";
+    case ObjectiveKind::distance_to_target: return "distance_to_target";
+    case ObjectiveKind::heading: return "heading";
+    case ObjectiveKind::effort: return "effort";
+  }
+  return "";
+}
+
+Objective::Objective(std::vector<ObjectiveTerm> terms) : terms_(std::move(terms)) {
+  require(!terms_.empty(), "an objective needs at least one term");
+  for (ObjectiveTerm& t : terms_) {
+    const std::string name = objective_kind_name(t.kind);
+    require(std::isfinite(t.weight), "the weight of objective term '" + name + "' must be finite");
+    if (t.kind == ObjectiveKind::com_displacement) {
+      const Scalar norm = t.vector.norm();
+      require(std::isfinite(norm) && norm > 0, "objective term 'com_displacement' needs a non-zero finite direction");
+      t.vector /= norm;
+    }
+    if (t.kind == ObjectiveKind::distance_to_target)
+      require(t.vector.allFinite(), "objective term 'distance_to_target' needs a finite target");
+  }
+}
+
+Scalar Objective::total(const std::vector<Scalar>& values) const {
+  Scalar j = 0;
+  for (std::size_t k = 0; k < terms_.size(); ++k) j += terms_[k].weight * values[k];
+  return j;
+}
+
+void Objective::terminal(const Model& model, const VecX& u_start, const VecX& u_end, std::vector<Scalar>& values,
+                         VecX* gradient) const {
+  values.resize(terms_.size(), 0.0);
+  const Vec2 c_start = plane_com(model, u_start), c_end = plane_com(model, u_end);
+  VecX work;
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    const ObjectiveTerm& t = terms_[k];
+    switch (t.kind) {
+      case ObjectiveKind::com_displacement:
+        values[k] = t.vector.dot(c_end - c_start);
+        if (gradient) add_com_gradient(model, t.weight * t.vector, *gradient);
+        break;
+      case ObjectiveKind::distance_to_target: {
+        const Vec2 d = c_end - t.vector;
+        values[k] = d.norm();
+        if (gradient && values[k] > 0) add_com_gradient(model, t.weight * d / values[k], *gradient);
+        break;
+      }
+      case ObjectiveKind::heading: {
+        const PlaneRotation rotation(model.mesh(), model.dofs());
+        values[k] = rotation.angle(u_start, u_end);
+        if (gradient) {
+          rotation.angle_gradient(u_start, u_end, work);
+          *gradient += t.weight * work;
+        }
+        break;
+      }
+      case ObjectiveKind::effort: break;
+    }
+  }
+}
+
+void Objective::running(Scalar h, const std::vector<Scalar>& m0, const std::vector<Scalar>& m1,
+                        const Eigen::MatrixXd* g0, const Eigen::MatrixXd* g1, std::vector<Scalar>& values,
+                        VecX* gradient) const {
+  values.resize(terms_.size(), 0.0);
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    const ObjectiveTerm& t = terms_[k];
+    if (t.kind != ObjectiveKind::effort) continue;
+    for (std::size_t c = 0; c < m0.size(); ++c) {
+      values[k] += 0.5 * h * (m0[c] * m0[c] + m1[c] * m1[c]);
+      if (gradient && g0 && g1) {
+        const auto row = static_cast<Eigen::Index>(c);
+        *gradient += (t.weight * h) * (m0[c] * g0->row(row) + m1[c] * g1->row(row)).transpose();
+      }
+    }
+  }
+}
+
+}  // namespace elastoslide

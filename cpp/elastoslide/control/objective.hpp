@@ -1,0 +1,61 @@
+#pragma once
+/// @file objective.hpp
+/// Objectives on a run, J = Σ_k w_k J_k, with their derivatives: terminal terms with
+/// ∂J_k/∂u_T (the end state's free displacements) and running terms with ∂J_k/∂θ through
+/// the couples' moments. The optimizer minimizes J: a displacement to maximize takes a
+/// negative weight.
+/// - com_displacement: d · (c_T − c_0) [m], c the centre of mass in the plane (X, Z), d a
+///   unit direction (X, Z) (the given vector normalized);
+/// - distance_to_target: |c_T − p| [m], p a target point (X, Z) [m];
+/// - heading: the body's rotation about +Y from t = 0 to T [rad], the Kabsch fit of
+///   plane_rotation.hpp (within (−π, π], positive turning +Z toward +X);
+/// - effort: ∫₀ᵀ Σ_k M_k(t)² dt over the couples [N²·m²·s], by the trapezoidal rule on the
+///   run's steps (so its gradient is that of the discrete sum).
+
+#include <string>
+#include <vector>
+
+#include "elastoslide/contact/regularized_coulomb.hpp"
+#include "elastoslide/model/model.hpp"
+
+namespace elastoslide {
+
+enum class ObjectiveKind { com_displacement, distance_to_target, heading, effort };
+
+/// "com_displacement" | "distance_to_target" | "heading" | "effort"; InputError naming
+/// the value otherwise.
+ObjectiveKind parse_objective_kind(const std::string& name);
+const char* objective_kind_name(ObjectiveKind kind);
+
+struct ObjectiveTerm {
+  ObjectiveKind kind;
+  Scalar weight = 1;
+  Vec2 vector = Vec2::Zero();  ///< (X, Z): the direction, or the target point [m]
+};
+
+class Objective {
+public:
+  /// InputError for a non-finite weight, a zero direction or a non-finite target.
+  explicit Objective(std::vector<ObjectiveTerm> terms);
+  const std::vector<ObjectiveTerm>& terms() const { return terms_; }
+
+  /// J = Σ w_k J_k of the term values.
+  Scalar total(const std::vector<Scalar>& values) const;
+
+  /// The terminal terms' J_k at the end state `u_end` (free DOFs) into values[k] (the
+  /// running terms' entries untouched); if `gradient`, Σ w_k ∂J_k/∂u_end into it. `u_start`:
+  /// the free displacements at t = 0.
+  void terminal(const Model& model, const VecX& u_start, const VecX& u_end, std::vector<Scalar>& values,
+                VecX* gradient) const;
+
+  /// Adds one step of size h to the running terms, from the couple moments m0 at its
+  /// start to m1 at its end [N·m]; if `gradient`, adds Σ w_k ∂(step)/∂θ to it, g0 and g1
+  /// being ∂m/∂θ (couples × parameters) at the two ends.
+  void running(Scalar h, const std::vector<Scalar>& m0, const std::vector<Scalar>& m1, const Eigen::MatrixXd* g0,
+               const Eigen::MatrixXd* g1, std::vector<Scalar>& values, VecX* gradient) const;
+
+private:
+  std::vector<ObjectiveTerm> terms_;
+};
+
+}  // namespace elastoslide

@@ -1,0 +1,122 @@
+// Exact gradients of the control problem (control/forward_sensitivity.hpp through
+// control/control_problem.hpp) against central differences of its value with the step
+// sequence held fixed (the gradient of the discrete map), to 1e-5 relative:
+// (a) the paper beam (40×2×2) with two cubic B-spline end torques (10 parameters) on
+//     isotropic friction, for HHT-α and for the default integrator (Bossak), each on its
+//     adaptive run's step sequence;
+// (b) a muscle travelling wave (amplitude, period, wavelength, phase) on a soft
+//     Neo-Hookean body.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "elastoslide/control/bspline_basis.hpp"
+#include "elastoslide/control/control_problem.hpp"
+#include "elastoslide/error.hpp"
+#include "elastoslide/mesh/box_mesh.hpp"
+
+using namespace elastoslide;
+
+namespace {
+
+constexpr Scalar g = 9.81;
+
+SimulationOptions tight(IntegratorParameters integrator, Scalar dt) {
+  SimulationOptions o;
+  o.integrator = integrator;
+  o.newton.residual_tolerance = 1e-13;  // the FD quotients need the step equations solved to round-off
+  if (dt > 0) {
+    o.steps.adaptive = false;
+    o.steps.dt_max = dt;
+  }
+  return o;
+}
+
+// The paper beam with tail and head couples, both cubic B-splines on [0, T/2, T] (5 functions each).
+ControlProblem end_torques(IntegratorParameters integrator, Scalar dt, Scalar t_end) {
+  const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 40, 2, 2);
+  DynamicLoads loads;
+  loads.couples = {SectionCouple(mesh, mesh.face_set("tail")), SectionCouple(mesh, mesh.face_set("head"))};
+  loads.couple_programs = {std::make_shared<ConstantProgram>(0.0), std::make_shared<ConstantProgram>(0.0)};
+  loads.gravity = g;
+  const Basis spline = std::make_shared<BSplineBasis>(std::vector<Scalar>{0, 0.5 * t_end, t_end});
+  ControlledLoads controls({{0, spline}, {1, spline}}, {});
+  Objective objective({{ObjectiveKind::com_displacement, -1, Vec2(1, 0)},
+                       {ObjectiveKind::distance_to_target, 0.5, Vec2(0.001, 0.06)},
+                       {ObjectiveKind::heading, 1e-3, Vec2::Zero()},
+                       {ObjectiveKind::effort, 10, Vec2::Zero()}});
+  return ControlProblem(mesh, StVenantKirchhoff(ElasticConstants(1.7e8, 0.48, 1.7e3)), ElementTechnology::stabilized,
+                        FloorSpec{RoughPlane(1.0, 1e-4, NormalPressure::weight)}, loads, controls, objective, t_end,
+                        tight(integrator, dt));
+}
+
+// Central differences of the value in the scaled parameters θ_j ± δ s_j, on the step
+// sequence of the gradient's run; the relative error ‖∇J − ∇J_fd‖ / ‖∇J_fd‖. The paper's
+// friction law has a kink in its derivative at |v| = ε: a perturbation that moves a contact
+// point across it within a step adds an O(δ) error (8.8e-5 at δ = 1e-4 on the torques,
+// 2e-9 at δ = 1e-5), so δ is small.
+Scalar gradient_error(const ControlProblem& problem, const VecX& theta, const VecX& scale, Scalar delta,
+                      const char* name) {
+  const ControlEvaluation exact = problem.evaluate(theta, true);
+  VecX fd(theta.size());
+  for (Index j = 0; j < theta.size(); ++j) {
+    VecX p = theta, m = theta;
+    p[j] += delta * scale[j];
+    m[j] -= delta * scale[j];
+    fd[j] = (problem.evaluate(p, false, exact.step_times).value - problem.evaluate(m, false, exact.step_times).value) /
+            (2 * delta * scale[j]);
+  }
+  const Scalar error = (exact.gradient - fd).norm() / fd.norm();
+  std::cout << "[" << name << "] J = " << exact.value << ", " << exact.step_times.size() << " steps, |dJ/dtheta| = "
+            << fd.norm() << ", relative error " << error << "\n";
+  // The value of the gradient's own run is that of its replayed step sequence (to Newton's
+  // tolerance: the replay's modified Newton takes other iterates).
+  EXPECT_NEAR(problem.evaluate(theta, false, exact.step_times).value, exact.value, 1e-9 * std::abs(exact.value));
+  return error;
+}
+
+VecX torques() {
+  VecX theta(10);
+  theta << 1.2e-3, -0.8e-3, 0.3e-3, 1.0e-3, -0.2e-3, -1.1e-3, 0.6e-3, 1.2e-3, -0.4e-3, 0.9e-3;
+  return theta;
+}
+
+}  // namespace
+
+TEST(ControlGradient, SplineEndTorquesHHT) {
+  const ControlProblem problem = end_torques(hht(-0.1), 0, 0.1);
+  EXPECT_LT(gradient_error(problem, torques(), VecX::Constant(10, 1e-3), 1e-5, "HHT, 10 spline torques"), 1e-5);
+}
+
+TEST(ControlGradient, SplineEndTorquesDefaultIntegrator) {
+  const ControlProblem problem = end_torques(bossak(), 0, 0.1);
+  EXPECT_LT(gradient_error(problem, torques(), VecX::Constant(10, 1e-3), 1e-5, "Bossak, 10 spline torques"),
+            1e-5);
+}
+
+TEST(ControlGradient, MuscleWaveOnASoftNeoHookeanBody) {
+  const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 20, 2, 2);
+  DynamicLoads loads;
+  const Program ramp = std::make_shared<PiecewiseLinear>(std::vector<Scalar>{0, 0.05}, std::vector<Scalar>{0, 1});
+  loads.active_moments = {ActiveMoment(mesh, std::make_shared<UniformField>(std::make_shared<ConstantProgram>(0.0)))};
+  loads.gravity = g;
+  ControlledLoads controls({}, {{0, TravellingWaveControl(ramp)}});
+  Objective objective({{ObjectiveKind::com_displacement, -1, Vec2(0.6, 0.8)},
+                       {ObjectiveKind::heading, 1e-3, Vec2::Zero()}});
+  const ControlProblem problem(mesh, NeoHookean(ElasticConstants(1.7e6, 0.48, 1.7e3)), ElementTechnology::stabilized,
+                               FloorSpec{RoughPlane(1.0, 1e-4, NormalPressure::weight)}, loads, controls, objective,
+                               0.1, tight(bossak(), 0));
+  VecX theta(4);
+  theta << 2e-3, 0.2, 0.1, 0.3;  // A [N·m], T [s], λ [m], φ [rad]
+  EXPECT_LT(gradient_error(problem, theta, theta.cwiseAbs(), 1e-5, "muscle wave, Neo-Hookean"), 1e-5);
+}
+
+TEST(ControlProblem, BadInputNamesTheProblem) {
+  const ControlProblem problem = end_torques(hht(-0.1), 1e-2, 0.02);
+  EXPECT_THROW(problem.evaluate(VecX::Zero(3), false), InputError);
+  EXPECT_THROW(problem.evaluate(VecX::Zero(10), false, {0.01, 0.005, 0.02}), InputError);
+  EXPECT_THROW(problem.evaluate(VecX::Zero(10), false, {0.01}), InputError);
+  const ControlProblem midpoint_run = end_torques(midpoint(), 1e-2, 0.02);
+  EXPECT_THROW(midpoint_run.evaluate(VecX::Zero(10), true), InputError);
+}
