@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "conversion.hpp"
+#include "run_arguments.hpp"
 #include "elastoslide/model/simulation.hpp"
 
 namespace elastoslide::bindings {
@@ -29,15 +30,6 @@ py::dict snapshot_dict(const Snapshot& s) {
   d["active_work"] = s.energy.active_work;
   return d;
 }
-
-/// SimulationOptions with the integrator and linear solver as the user named them.
-struct RunOptions {
-  SimulationOptions options;
-  std::string integrator = "bossak";
-  Scalar alpha = -0.1;  ///< HHT's α, used with integrator "hht"
-  Scalar rho_infinity = default_rho_infinity;
-  std::string linear_solver = "auto";
-};
 
 }  // namespace
 
@@ -111,21 +103,10 @@ void define_simulation(py::module_& m) {
                        std::vector<std::shared_ptr<TimeProgram>> nodal_programs,
                        std::vector<ActiveMoment> active_moments, Scalar gravity,
                        const std::vector<std::pair<Index, int>>& clamped, const RunOptions& options) {
-             DynamicLoads loads;
-             loads.couples = std::move(couples);
-             for (auto& p : couple_programs) loads.couple_programs.push_back(p);
-             for (const auto& [nodes, force] : nodal_loads) {
-               for (int i = 0; i < 3; ++i) to_finite(force[i], "nodal force");
-               loads.nodal_loads.push_back(NodalLoad{nodes, force});
-             }
-             for (auto& p : nodal_programs) loads.nodal_programs.push_back(p);
-             loads.active_moments = std::move(active_moments);
-             loads.gravity = to_finite(gravity, "gravity");
-             loads.clamped = clamped;
-             std::optional<FloorSpec> floor;
-             if (plane) floor = FloorSpec{*plane, contact_set};
-             return std::make_unique<Simulation>(mesh, to_material(material), parse_element_technology(element), floor,
-                                                 std::move(loads), options.options);
+             DynamicLoads loads = make_dynamic_loads(std::move(couples), couple_programs, nodal_loads, nodal_programs,
+                                                     std::move(active_moments), gravity, clamped);
+             return std::make_unique<Simulation>(mesh, to_material(material), parse_element_technology(element),
+                                                 make_floor(plane, contact_set), std::move(loads), options.options);
            }),
            py::kw_only(), py::arg("mesh"), py::arg("material"), py::arg("element"), py::arg("floor"),
            py::arg("contact_set") = "bottom", py::arg("couples") = std::vector<SectionCouple>{},

@@ -14,6 +14,7 @@ void define_model(py::module_& m);
 void define_solver(py::module_& m);
 void define_simulation(py::module_& m);
 void define_time(py::module_& m);
+void define_control(py::module_& m);
 }  // namespace elastoslide::bindings
 
 PYBIND11_MODULE(_core, m) {
@@ -41,4 +42,5 @@ PYBIND11_MODULE(_core, m) {
   elastoslide::bindings::define_solver(m);
   elastoslide::bindings::define_simulation(m);
   elastoslide::bindings::define_time(m);
+  elastoslide::bindings::define_control(m);
 }

@@ -81,6 +81,24 @@ class Simulation:
         if isinstance(clamp, str):
             body.node_set(clamp)
 
+    def _core_arguments(self) -> dict:
+        """The model's keyword arguments of the core's run objects (_core.Simulation, _core.ControlProblem):
+        couples, active moments and loads in the order of `loads` within each kind."""
+        mesh = self.body
+        torques = [load for load in self.loads if isinstance(load, Torque)]
+        forces = [load for load in self.loads if isinstance(load, NodalForce)]
+        clamped = []
+        if self.clamp is not None:
+            nodes = mesh.node_set(self.clamp) if isinstance(self.clamp, str) else np.asarray(self.clamp).ravel()
+            clamped = [(int(n), c) for n in nodes for c in range(3)]
+        return dict(
+            mesh=mesh._mesh, material=self.material, element=self.element,
+            floor=self.floor._plane if self.floor else None, couples=[load._couple(mesh) for load in torques],
+            couple_programs=[load.program for load in torques],
+            nodal_loads=[(f._node_ids(mesh), f.force) for f in forces], nodal_programs=[f.program for f in forces],
+            active_moments=[load._active(mesh) for load in self.loads if isinstance(load, ActiveMoment)],
+            gravity=self.gravity, clamped=clamped)
+
     def run(self, t_end: float, dt: float | None = None, tolerance: float = DEFAULTS.tolerance,
             output_interval: float | None = None, initial_velocity=None, initial_displacement=None,
             progress: bool = False, out=None, resume=None, adaptive: bool = DEFAULTS.adaptive,
@@ -160,20 +178,7 @@ class Simulation:
             adaptive=bool(adaptive), newton_tolerance=real(newton_tolerance, "newton_tolerance"),
             max_iterations=int(max_iterations), linear_solver=word(linear_solver, "linear_solver"))
         mesh = self.body
-        torques = [load for load in self.loads if isinstance(load, Torque)]
-        forces = [load for load in self.loads if isinstance(load, NodalForce)]
-        active = [load._active(mesh) for load in self.loads if isinstance(load, ActiveMoment)]
-        couples = [load._couple(mesh) for load in torques]
-        clamped = []
-        if self.clamp is not None:
-            nodes = mesh.node_set(self.clamp) if isinstance(self.clamp, str) else np.asarray(self.clamp).ravel()
-            clamped = [(int(n), c) for n in nodes for c in range(3)]
-        sim = _core.Simulation(
-            mesh=mesh._mesh, material=self.material, element=self.element,
-            floor=self.floor._plane if self.floor else None, couples=couples,
-            couple_programs=[load.program for load in torques],
-            nodal_loads=[(f._node_ids(mesh), f.force) for f in forces], nodal_programs=[f.program for f in forces],
-            active_moments=active, gravity=self.gravity, clamped=clamped, options=options)
+        sim = _core.Simulation(**self._core_arguments(), options=options)
         velocity = None
         if initial_velocity is not None:
             v = np.asarray(initial_velocity, dtype=float)

@@ -37,6 +37,8 @@ public:
   const ControlledLoads& controls() const { return controls_; }
   const Objective& objective() const { return objective_; }
   Scalar t_end() const { return t_end_; }
+  /// The start's displacement (N×3): the equilibrium under the weight, controlled loads zero [m].
+  const NodeArray& initial_displacement() const { return rest_; }
 
   /// Runs with parameters θ. `gradient`: also dJ/dθ (InputError for the midpoint and
   /// incremental schemes and "reaction" normal forces). `step_times`: if not empty, the

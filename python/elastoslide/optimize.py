@@ -1,0 +1,253 @@
+"""Optimizers of a control :class:`~elastoslide.control.Problem`: scipy's L-BFGS-B and SLSQP on
+the exact gradients, and CMA-ES (the ``cma`` package) as the gradient-free baseline; progress,
+a history file and resume.
+
+The optimizers work in the parameters scaled to their bounds, x = (θ − lower) / (upper − lower)
+∈ [0, 1] (torques of 1e-3 N·m beside periods of 0.5 s), over the free parameters (those whose
+bounds differ); the history stores θ itself.
+
+History: a CSV file, one row an evaluation: ``evaluation``, ``value``, ``gradient_norm`` (of
+dJ/dθ; empty for CMA-ES), ``wall_seconds`` (of that evaluation), then θ by parameter name and,
+with a gradient, ``d/<name>``. Resume: the optimizer is run again from its start and each
+evaluation whose θ is in the history (bit for bit: the file stores ``repr`` of each number) is
+read from it instead of run, so a deterministic optimizer (L-BFGS-B, SLSQP, CMA-ES with its
+seed) retraces its path and continues where the file ends.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .control import Problem
+
+METHODS = ("L-BFGS-B", "SLSQP", "cma")
+
+
+@dataclass
+class OptimizationResult:
+    """The best evaluation of an optimization.
+
+    Attributes
+    ----------
+    theta : ndarray, shape (n,)
+    value : float
+        J at `theta`.
+    terms : dict
+        Term name -> J_k at `theta`.
+    evaluations : int
+        Runs of the problem (the history's rows, including those read on resume).
+    computed : int
+        Runs done by this call (not read from the history).
+    wall_seconds : float
+        Of this call.
+    message : str
+        The optimizer's.
+    history : list of dict
+        Per evaluation: evaluation, value, gradient_norm, wall_seconds, theta (and gradient).
+    """
+
+    theta: np.ndarray
+    value: float
+    terms: dict
+    evaluations: int
+    computed: int
+    wall_seconds: float
+    message: str
+    history: list = field(repr=False, default_factory=list)
+
+
+class _Evaluator:
+    """The problem's evaluations in scaled parameters, each booked in the history (and its file)."""
+
+    def __init__(self, problem: Problem, history_path, resume: bool, bar):
+        self.problem, self.bar = problem, bar
+        self.free = problem.upper > problem.lower
+        self.span = np.where(self.free, problem.upper - problem.lower, 1.0)
+        self.rows, self.cache, self.computed = [], {}, 0
+        self.path = None if history_path is None else Path(history_path)
+        self.columns = ["evaluation", "value", "gradient_norm", "wall_seconds"] + problem.names + \
+            [f"d/{name}" for name in problem.names]
+        if self.path is not None and resume and self.path.is_file():
+            for row in _read_history(self.path, problem):
+                self.cache.setdefault(tuple(row["theta"]), []).append(row)
+        if self.path is not None:
+            with self.path.open("w", newline="") as f:
+                csv.writer(f).writerow(self.columns)
+
+    def theta(self, x) -> np.ndarray:
+        theta = self.problem.lower.copy()
+        theta[self.free] += np.clip(np.asarray(x, dtype=float), 0.0, 1.0) * self.span[self.free]
+        return theta
+
+    def scaled(self, theta) -> np.ndarray:
+        return ((np.asarray(theta, dtype=float) - self.problem.lower) / self.span)[self.free]
+
+    def __call__(self, x, gradient: bool):
+        theta = self.theta(x)
+        cached = [r for r in self.cache.get(tuple(theta), []) if r["gradient"] is not None or not gradient]
+        if cached:
+            row = cached[0]
+            self.cache[tuple(theta)].remove(row)
+        else:
+            start = time.perf_counter()
+            out = self.problem.evaluate(theta, gradient=gradient)
+            g = np.asarray(out["gradient"], dtype=float) if gradient else None
+            row = {"value": float(out["value"]), "terms": out["terms"], "theta": theta, "gradient": g,
+                   "gradient_norm": float(np.linalg.norm(g)) if gradient else math.nan,
+                   "wall_seconds": time.perf_counter() - start}
+            self.computed += 1
+        row = {**row, "evaluation": len(self.rows)}
+        self.rows.append(row)
+        self._append(row)
+        if self.bar is not None:
+            self.bar.update(1)
+            self.bar.set_postfix(J=f"{min(r['value'] for r in self.rows):.6g}")
+        if not gradient:
+            return row["value"]
+        return row["value"], row["gradient"][self.free] * self.span[self.free]
+
+    def _append(self, row):
+        if self.path is None:
+            return
+        g = row["gradient"]
+        values = [row["evaluation"], row["value"], "" if g is None else row["gradient_norm"], row["wall_seconds"]]
+        values += list(row["theta"]) + ([""] * len(row["theta"]) if g is None else list(g))
+        with self.path.open("a", newline="") as f:
+            csv.writer(f).writerow([v if isinstance(v, str) else repr(float(v)) if isinstance(v, float) else v
+                                    for v in values])
+
+
+def _read_history(path: Path, problem: Problem) -> list:
+    with path.open(newline="") as f:
+        reader = csv.DictReader(f)
+        missing = [name for name in problem.names if name not in (reader.fieldnames or [])]
+        if missing:
+            raise ValueError(f"{path}: the history is not of this problem (no column {missing[0]!r})")
+        rows = []
+        for line in reader:
+            theta = np.array([float(line[name]) for name in problem.names])
+            grad = None
+            if line.get("gradient_norm", ""):
+                grad = np.array([float(line[f"d/{name}"]) for name in problem.names])
+            rows.append({"value": float(line["value"]), "terms": {}, "theta": theta, "gradient": grad,
+                         "gradient_norm": float(line["gradient_norm"]) if grad is not None else math.nan,
+                         "wall_seconds": float(line["wall_seconds"])})
+        return rows
+
+
+def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterations: int | None = None,
+             max_evaluations: int | None = None, history=None, resume: bool = False, progress: bool = False,
+             population: int | None = None, sigma: float | None = None, seed: int = 1,
+             steps: str = "initial") -> OptimizationResult:
+    """Minimize the problem's objective J(θ) within its bounds.
+
+    Parameters
+    ----------
+    problem : Problem
+    method : {"L-BFGS-B", "SLSQP", "cma"}
+        L-BFGS-B and SLSQP (scipy) use the exact gradients; "cma" is CMA-ES, gradient-free.
+    theta0 : array_like, shape (n,), optional
+        The start (default: the problem's initial θ).
+    max_iterations : int, optional
+        The optimizer's iterations (CMA-ES: generations); default the problem's.
+    max_evaluations : int, optional
+        Runs of the problem at most (default the problem's).
+    history : str or Path, optional
+        CSV file of every evaluation (see the module docstring).
+    resume : bool
+        Read the evaluations already in `history` instead of running them again.
+    progress : bool
+        A tqdm bar over the evaluations.
+    population, sigma : optional
+        CMA-ES's population size and initial step in the scaled parameters (default the
+        problem's; sigma 0.3 of each bound's range).
+    seed : int
+        CMA-ES's random seed.
+    steps : {"initial", "own"}
+        "initial": every evaluation takes the step sequence of the run at the start
+        (:meth:`Problem.fix_steps`), so that J is smooth in θ; "own": the problem's
+        :attr:`~Problem.step_times` as they are (None: each run chooses its steps).
+
+    Returns
+    -------
+    OptimizationResult
+    """
+    if not isinstance(problem, Problem):
+        raise ValueError(f"problem must be an elastoslide.control.Problem, got {type(problem).__name__}")
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
+    if resume and history is None:
+        raise ValueError("resume needs the history file to resume from")
+    opts = problem.options
+    max_iterations = int(opts["max_iterations"] if max_iterations is None else max_iterations)
+    max_evaluations = int(opts["max_evaluations"] if max_evaluations is None else max_evaluations)
+    if max_iterations < 1 or max_evaluations < 1:
+        raise ValueError(f"max_iterations and max_evaluations must be >= 1, got {max_iterations}, {max_evaluations}")
+    if steps not in ("initial", "own"):
+        raise ValueError(f"steps must be 'initial' or 'own', got {steps!r}")
+    theta0 = problem.initial if theta0 is None else problem._checked(theta0)
+    if steps == "initial":
+        problem.fix_steps(theta0)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=max_evaluations, desc=f"optimize ({method})", unit="run")
+    start = time.perf_counter()
+    evaluate = _Evaluator(problem, history, resume, bar)
+    x0 = evaluate.scaled(theta0)
+    try:
+        if method == "cma":
+            message = _cma(evaluate, x0, max_iterations, max_evaluations,
+                           int(opts["population"] if population is None else population),
+                           float(opts["sigma"] if sigma is None else sigma), seed)
+        else:
+            message = _scipy(evaluate, x0, method, max_iterations, max_evaluations)
+    finally:
+        if bar is not None:
+            bar.close()
+    best = min(evaluate.rows, key=lambda r: r["value"])
+    terms = best["terms"] or problem.evaluate(best["theta"])["terms"]
+    return OptimizationResult(theta=best["theta"], value=best["value"], terms=terms, evaluations=len(evaluate.rows),
+                              computed=evaluate.computed, wall_seconds=time.perf_counter() - start, message=message,
+                              history=evaluate.rows)
+
+
+class _Budget(Exception):
+    """The evaluation budget is spent."""
+
+
+def _scipy(evaluate: _Evaluator, x0, method: str, max_iterations: int, max_evaluations: int) -> str:
+    from scipy.optimize import minimize
+
+    def fun(x):
+        if len(evaluate.rows) >= max_evaluations:
+            raise _Budget
+        return evaluate(x, True)
+
+    try:
+        r = minimize(fun, x0, jac=True, method=method, bounds=[(0.0, 1.0)] * len(x0),
+                     options={"maxiter": max_iterations})
+        return str(r.message)
+    except _Budget:
+        return f"stopped after {max_evaluations} evaluations"
+
+
+def _cma(evaluate: _Evaluator, x0, max_iterations: int, max_evaluations: int, population: int, sigma: float,
+         seed: int) -> str:
+    import cma
+
+    es = cma.CMAEvolutionStrategy(list(x0), sigma, {"bounds": [0.0, 1.0], "popsize": population, "seed": seed,
+                                                   "maxiter": max_iterations, "maxfevals": max_evaluations,
+                                                   "verbose": -9})
+    while not es.stop() and len(evaluate.rows) + population <= max_evaluations:
+        xs = es.ask()
+        es.tell(xs, [evaluate(x, False) for x in xs])
+    stop = es.stop()
+    return ", ".join(f"{k} = {v}" for k, v in stop.items()) if stop else f"stopped after {len(evaluate.rows)} evaluations"

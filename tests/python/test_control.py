@@ -1,0 +1,126 @@
+"""The control problem through the Python API: the exact gradient against central differences
+of the value on one step sequence, pickling, named errors for bad problems, and the optimizers
+(history file, resume, CMA-ES)."""
+
+import copy
+import csv
+import pickle
+import re
+
+import numpy as np
+import pytest
+
+from elastoslide.config import ConfigError
+from elastoslide.control import Problem
+from elastoslide.optimize import optimize
+
+SPEC = {
+    "body": {"length": 0.1, "width": 0.005, "height": 0.005, "divisions": [10, 2, 1]},
+    "material": {"young": 1.7e8, "poisson": 0.48, "density": 1.7e3},
+    "floor": {"mu": 1.0},
+    "run": {"t_end": 0.02},
+    "control": {
+        "torques": [
+            {"end": "tail", "basis": {"type": "bspline", "breakpoints": [0.0, 0.01, 0.02]}, "initial": 1e-3,
+             "bounds": [-1.2e-3, 1.2e-3]},
+            {"end": "head", "basis": {"type": "fourier", "period": 0.02, "harmonics": 1},
+             "initial": [0.0, -5e-4, 5e-4], "bounds": [-1.2e-3, 1.2e-3]},
+        ],
+        "objective": [{"term": "com_displacement", "weight": -1.0, "direction": [1.0, 1.0]},
+                      {"term": "heading", "weight": 1e-3},
+                      {"term": "effort", "weight": 10.0}],
+    },
+}
+
+
+@pytest.fixture(scope="module")
+def problem():
+    return Problem(SPEC, "test problem")
+
+
+def test_names_bounds_and_initial(problem):
+    assert problem.names == [f"tail[{i}]" for i in range(5)] + [f"head[{i}]" for i in range(3)]
+    assert problem.initial.tolist() == [1e-3] * 5 + [0.0, -5e-4, 5e-4]
+    assert np.all(problem.lower == -1.2e-3) and np.all(problem.upper == 1.2e-3)
+
+
+def test_gradient_matches_central_differences(problem):
+    # On the step sequence of the run at theta (fix_steps): J is then smooth in theta; the
+    # reference is the central difference of value() with a step of 1e-8 N·m (1e-5 of the torques).
+    theta = problem.initial + 1e-4 * np.arange(8)
+    steps = problem.fix_steps(theta)
+    try:
+        value, gradient = problem.value_and_gradient(theta)
+        fd = np.empty_like(theta)
+        for j in range(theta.size):
+            e = np.zeros_like(theta)
+            e[j] = 1e-8
+            fd[j] = (problem.value(theta + e) - problem.value(theta - e)) / 2e-8
+    finally:
+        problem.step_times = None
+    assert len(steps) > 10
+    assert value == pytest.approx(problem.evaluate(theta, step_times=steps)["value"], rel=1e-9)
+    assert np.linalg.norm(gradient - fd) < 1e-5 * np.linalg.norm(fd)
+
+
+def test_pickles_as_its_specification(problem):
+    copy_ = pickle.loads(pickle.dumps(problem))
+    assert copy_.names == problem.names
+    assert copy_.value(problem.initial) == problem.value(problem.initial)
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda s: s.pop("control"), "missing table 'control'"),
+    (lambda s: s["control"]["torques"][0].update(basis={"type": "spline"}), "control.torques[0].basis"),
+    (lambda s: s["control"]["torques"][0].update(bounds=[1.0, -1.0]), "exceeds the upper bound"),
+    (lambda s: s["control"]["torques"][0].update(initial=[0.0, 1.0]), "control.torques[0].initial"),
+    (lambda s: s["control"]["torques"][0].update(initial=5e-3), "tail[0] lies outside its bounds"),
+    (lambda s: s["control"]["torques"][0].update(end="middle"), "control.torques[0]"),
+    (lambda s: s["control"]["torques"][1]["basis"].update(period=-1.0), "period must be finite and > 0"),
+    (lambda s: s["control"]["objective"].append({"term": "speed"}), "control.objective[3].term"),
+    (lambda s: s["control"]["objective"][0].pop("direction"), "needs direction"),
+    (lambda s: s["control"].update(torques=[]), "at least one entry"),
+    (lambda s: s["control"].update(torque=[]), "unknown key 'torque'"),
+])
+def test_bad_problems_name_the_key(change, message):
+    spec = copy.deepcopy(SPEC)
+    change(spec)
+    with pytest.raises(ConfigError, match=re.escape(message)):
+        Problem(spec)
+
+
+def test_bad_theta_names_the_parameters(problem):
+    with pytest.raises(ValueError, match=r"shape \(8,\).*tail\[0\]"):
+        problem.value(np.zeros(3))
+    with pytest.raises(ValueError, match="finite"):
+        problem.value(np.full(8, np.nan))
+
+
+def test_lbfgsb_improves_writes_its_history_and_resumes(problem, tmp_path):
+    history = tmp_path / "history.csv"
+    start = problem.value(problem.initial)
+    first = optimize(problem, "L-BFGS-B", max_evaluations=6, history=history)
+    assert first.value < start and first.evaluations == 6 and first.computed == 6
+    rows = list(csv.DictReader(history.open()))
+    assert [int(r["evaluation"]) for r in rows] == list(range(6))
+    assert float(rows[0]["value"]) == pytest.approx(problem.evaluate(problem.initial)["value"], rel=1e-9)
+    assert all(float(r["gradient_norm"]) > 0 for r in rows)
+    # Resumed with a larger budget: the six evaluations come from the file, the rest are run.
+    second = optimize(problem, "L-BFGS-B", max_evaluations=8, history=history, resume=True)
+    assert second.computed == 2 and second.evaluations == 8
+    assert second.value <= first.value
+    assert [float(r["value"]) for r in list(csv.DictReader(history.open()))[:6]] == [float(r["value"]) for r in rows]
+
+
+def test_cma_evaluates_whole_generations(problem):
+    result = optimize(problem, "cma", max_evaluations=8, population=4, seed=3)
+    assert result.evaluations == 8
+    assert all(np.isnan(r["gradient_norm"]) for r in result.history)
+    assert np.all(result.theta >= problem.lower) and np.all(result.theta <= problem.upper)
+
+
+def test_optimize_rejects_bad_arguments(problem):
+    with pytest.raises(ValueError, match="method must be one of"):
+        optimize(problem, "newton")
+    with pytest.raises(ValueError, match="resume needs the history"):
+        optimize(problem, resume=True)
