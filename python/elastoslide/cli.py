@@ -1,6 +1,7 @@
 """Command line: ``elastoslide run CONFIG --out DIR``, ``elastoslide reproduce --out DIR``,
 ``elastoslide plot DIR``, ``elastoslide sweep STUDY --out DIR`` (a design study on Dask,
-see :mod:`elastoslide.sweep`).
+see :mod:`elastoslide.sweep`), ``elastoslide optimize PROBLEM --out DIR`` (a control problem,
+see :mod:`elastoslide.optimization_case`).
 
 A run directory holds ``config.toml`` (the configuration run), ``results.h5`` (written
 output by output during the run), the figures (PNG), ``top_view.gif``, ``vtk/``
@@ -39,6 +40,13 @@ def main(argv=None) -> int:
     reproduce.add_argument("--quiet", action="store_true", help="no progress bar")
     plot = commands.add_parser("plot", help="redraw the figures of a run directory")
     plot.add_argument("directory", type=Path)
+    optimize = commands.add_parser("optimize", help="optimize a control problem (see examples/control_*.toml)")
+    optimize.add_argument("problem", type=Path, help="problem file: a run configuration with a [control] table")
+    optimize.add_argument("--out", type=Path, required=True, help="optimization directory (created)")
+    optimize.add_argument("--method", choices=("L-BFGS-B", "SLSQP", "cma"), help="default: the problem's")
+    optimize.add_argument("--max-evaluations", type=int, help="runs at most (default: the problem's)")
+    optimize.add_argument("--resume", action="store_true", help="continue from DIR/history.csv")
+    optimize.add_argument("--quiet", action="store_true", help="no progress bar")
     sweep = commands.add_parser("sweep", help="run a design study on Dask (a local cluster or --scheduler)")
     sweep.add_argument("study", type=Path, nargs="?", help="study file (see examples/study_program_II.toml)")
     sweep.add_argument("--out", type=Path, help="study directory (created)")
@@ -56,6 +64,10 @@ def main(argv=None) -> int:
             reproduce_paper(args.out, progress=not args.quiet)
         elif args.command == "sweep":
             return sweep_study(args)
+        elif args.command == "optimize":
+            from .optimization_case import optimize_case
+
+            optimize_case(args.problem, args.out, args.method, args.max_evaluations, args.resume, not args.quiet)
         else:
             plot_case(args.directory)
     except (ConfigError, ValueError, OSError) as error:

@@ -159,6 +159,11 @@ class Problem:
             loads.append(ActiveMoment(_core.TravellingWave(a, period, wavelength, phase, wave["envelope"])))
         return Simulation(self.config.body, self.config.material, self.config.floor, loads, **self.config.simulation)
 
+    def programs(self, theta=None) -> dict:
+        """Label -> program of each controlled torque at `theta` (default: the initial θ)."""
+        theta = self._checked(self.initial if theta is None else theta)
+        return {t["label"]: _core.basis_program(t["basis"], theta[t["slice"]]) for t in self._torques}
+
     def run(self, theta=None, **options):
         """The full :class:`Results` of the run of `theta` from the problem's start (for figures);
         `options` as :meth:`Simulation.run`'s (default: the problem's ``[run]`` table)."""

@@ -8,6 +8,8 @@ ForwardSensitivity::ForwardSensitivity(Simulation& sim, const ControlledLoads& c
   require(p.scheme == TimeScheme::newmark, "gradients need an integrator of the alpha family "
                                            "('bossak', 'hht' or 'trapezoidal')");
   require(theta_.size() == controls.size(), "the sensitivities need one value per control parameter");
+  mass_ = sim.mass();
+  mass_.prune(Scalar(0));  // the pattern's structural zeros (2/3 of it) cost the products
   unit_.couple_moments.assign(sim.model().couples().size(), 0.0);
   unit_.nodal_load_factors.assign(sim.model().nodal_loads().size(), 0.0);
   unit_.active_moments.resize(sim.model().active_moments().size());
@@ -83,16 +85,24 @@ void ForwardSensitivity::step() {
       for (int k = 0; k < 2; ++k)
         if (equations[c][k] >= 0) rhs_.row(equations[c][i]) += (w * damping_[c](i, k)) * sv0_.row(equations[c][k]);
     }
-  const SparseMatrix& mass = sim_.mass();
-  rhs_ += mass * ((1 - p.alpha_m) * sa0_ + p.alpha_m * sa_);
+  const SparseMatrix& mass = mass_;
+  // Dense operands of the sparse products evaluated first (Eigen would re-evaluate an
+  // expression operand per nonzero).
+  inertia_.noalias() = (1 - p.alpha_m) * sa0_ + p.alpha_m * sa_;
+  mass_inertia_.noalias() = mass * inertia_;
+  rhs_ += mass_inertia_;
   const Index np = controls_.size();
   for (Index j = 0; j < np; ++j) {
     column_ = -rhs_.col(j);
     solver_->solve(column_, solution_);
     su_.col(j) = solution_;
   }
-  // The new S_G from the step equation itself (no separate K and C needed).
-  sg_ = -(mass * ((1 - p.alpha_m) * (sa0_ + cm * su_) + p.alpha_m * sa_) + p.alpha_f * sg_) / w;
+  // The new S_G from the step equation itself (no separate K and C needed); only HHT's
+  // α_f > 0 uses it.
+  if (p.alpha_f != 0) {
+    rhs_.noalias() = mass * su_;
+    sg_ = -(mass_inertia_ + ((1 - p.alpha_m) * cm) * rhs_ + p.alpha_f * sg_) / w;
+  }
   sa_ = sa0_ + cm * su_;
   sv_ = sv0_ + (p.gamma / (p.beta * h)) * su_;
 }

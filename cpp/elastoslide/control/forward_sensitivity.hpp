@@ -53,9 +53,9 @@ private:
   const ControlledLoads& controls_;
   VecX theta_;
   std::unique_ptr<LinearSolver> solver_;
-  SparseMatrix jacobian_;
+  SparseMatrix jacobian_, mass_;
   std::vector<Mat2> damping_;
-  Eigen::MatrixXd su_, sv_, sa_, sg_, sa0_, sv0_, rhs_, g_theta_, couple_gradient_;
+  Eigen::MatrixXd su_, sv_, sa_, sg_, sa0_, sv0_, rhs_, inertia_, mass_inertia_, g_theta_, couple_gradient_;
   std::vector<Eigen::MatrixXd> active_gradient_;
   LoadState unit_;  // loads of one parameter's ∂M/∂θ
   NodeArray u_full_, f_ext_, f_active_;

@@ -1,0 +1,75 @@
+"""``elastoslide optimize PROBLEM --out DIR``: an optimization into a directory.
+
+The directory holds ``problem.toml`` (the problem optimized), ``history.csv`` (every
+evaluation, see :mod:`elastoslide.optimize`; ``--resume`` continues from it),
+``objective.png`` (J per evaluation and the best so far), ``summary.json`` (the method,
+counts, wall time, the start's and the best θ and J with its terms), and ``best/``: the best
+parameters' run from the problem's start with the run figures (programs, trajectory, …) and
+``results.h5``.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .control import Problem
+from .optimize import optimize
+
+
+def optimize_case(problem_path, out, method: str | None = None, max_evaluations: int | None = None,
+                  resume: bool = False, progress: bool = True) -> dict:
+    """Optimize the problem file `problem_path` into the directory `out`; returns the summary."""
+    problem = Problem.from_toml(problem_path)
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    if Path(problem_path).resolve() != (out / "problem.toml").resolve():
+        shutil.copyfile(problem_path, out / "problem.toml")
+    method = method or problem.options["method"]
+    title = problem.config.title or str(problem_path)
+    print(f"elastoslide: optimizing {title} ({problem.size} parameters, {method}) -> {out}", file=sys.stderr)
+    start = time.perf_counter()
+    result = optimize(problem, method, max_evaluations=max_evaluations, history=out / "history.csv",
+                      resume=resume, progress=progress)
+    first = result.history[0]
+    summary = {
+        "title": problem.config.title, "method": method, "message": result.message,
+        "evaluations": result.evaluations, "computed": result.computed,
+        "wall_seconds": round(time.perf_counter() - start, 3),
+        "steps": len(problem.step_times or []),
+        "initial": {"value": first["value"], "theta": dict(zip(problem.names, map(float, first["theta"])))},
+        "best": {"value": result.value, "evaluation": int(min(result.history, key=lambda r: r["value"])["evaluation"]),
+                 "terms": {k: float(v) for k, v in result.terms.items()},
+                 "theta": dict(zip(problem.names, map(float, result.theta)))},
+    }
+    draw_history(result.history, out / "objective.png", title)
+    from .plots import save_figures
+
+    (out / "best").mkdir(exist_ok=True)
+    best = problem.run(result.theta, out=out / "best" / "results.h5")
+    save_figures(best, out / "best", programs=problem.programs(result.theta))
+    moved = best.com[-1] - best.com[0]
+    summary["best"]["com_displacement_m"] = {"x": float(moved[0]), "z": float(moved[2])}
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    print(f"elastoslide: best J = {result.value:.6g} (start {first['value']:.6g}) after {result.evaluations} "
+          f"evaluations in {summary['wall_seconds']:.1f} s", file=sys.stderr)
+    return summary
+
+
+def draw_history(history: list, path: Path, title: str) -> Path:
+    """J of each evaluation and the best so far, as PNG at `path`."""
+    from .plots import new_figure, save_figure
+
+    values = np.array([row["value"] for row in history])
+    figure = new_figure((7, 3.5))
+    ax = figure.add_subplot()
+    ax.plot(np.arange(len(values)), values, ".", color="0.6", label="evaluation")
+    ax.plot(np.arange(len(values)), np.minimum.accumulate(values), label="best so far")
+    ax.set(xlabel="evaluation", ylabel="objective $J$", title=title)
+    ax.legend()
+    return save_figure(figure, path)
