@@ -4,7 +4,7 @@ a history file and resume.
 
 The optimizers work in the parameters scaled to their bounds, x = (θ − lower) / (upper − lower)
 ∈ [0, 1] (torques of 1e-3 N·m beside periods of 0.5 s), over the free parameters (those whose
-bounds differ); the history stores θ itself.
+bounds differ), and scipy's on J / |J(start)|; the history stores θ and J themselves.
 
 History: a CSV file, one row an evaluation: ``evaluation``, ``value``, ``gradient_norm`` (of
 dJ/dθ; empty for CMA-ES), ``wall_seconds`` (of that evaluation), then θ by parameter name and,
@@ -226,10 +226,17 @@ class _Budget(Exception):
 def _scipy(evaluate: _Evaluator, x0, method: str, max_iterations: int, max_evaluations: int) -> str:
     from scipy.optimize import minimize
 
+    # scipy's stopping tests are absolute (L-BFGS-B: a reduction below 2.2e-9 · max(|J|, 1)),
+    # and J is a displacement of micrometres: it sees J / |J(start)|.
+    scale = [None]
+
     def fun(x):
         if len(evaluate.rows) >= max_evaluations:
             raise _Budget
-        return evaluate(x, True)
+        value, gradient = evaluate(x, True)
+        if scale[0] is None:
+            scale[0] = abs(value) if value != 0 else 1.0
+        return value / scale[0], gradient / scale[0]
 
     try:
         r = minimize(fun, x0, jac=True, method=method, bounds=[(0.0, 1.0)] * len(x0),
