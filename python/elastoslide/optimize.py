@@ -42,6 +42,8 @@ class OptimizationResult:
         Term name -> J_k at `theta`.
     evaluations : int
         Runs of the problem (the history's rows, including those read on resume).
+    round_start : int
+        The first evaluation of the last round (its step sequence is that of `theta`'s value).
     computed : int
         Runs done by this call (not read from the history).
     wall_seconds : float
@@ -56,6 +58,7 @@ class OptimizationResult:
     value: float
     terms: dict
     evaluations: int
+    round_start: int
     computed: int
     wall_seconds: float
     message: str
@@ -69,7 +72,7 @@ class _Evaluator:
         self.problem, self.bar = problem, bar
         self.free = problem.upper > problem.lower
         self.span = np.where(self.free, problem.upper - problem.lower, 1.0)
-        self.rows, self.cache, self.computed = [], {}, 0
+        self.rows, self.cache, self.computed, self.round_start = [], {}, 0, 0
         self.path = None if history_path is None else Path(history_path)
         self.columns = ["evaluation", "value", "gradient_norm", "wall_seconds"] + problem.names + \
             [f"d/{name}" for name in problem.names]
@@ -144,7 +147,7 @@ def _read_history(path: Path, problem: Problem) -> list:
 def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterations: int | None = None,
              max_evaluations: int | None = None, history=None, resume: bool = False, progress: bool = False,
              population: int | None = None, sigma: float | None = None, seed: int = 1,
-             steps: str = "initial") -> OptimizationResult:
+             steps: str = "initial", rounds: int = 2) -> OptimizationResult:
     """Minimize the problem's objective J(θ) within its bounds.
 
     Parameters
@@ -173,6 +176,10 @@ def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterat
         "initial": every evaluation takes the step sequence of the run at the start
         (:meth:`Problem.fix_steps`), so that J is smooth in θ; "own": the problem's
         :attr:`~Problem.step_times` as they are (None: each run chooses its steps).
+    rounds : int
+        With ``steps="initial"`` and a scipy method: after each round the steps are fixed
+        again at the best θ and the optimizer restarts from it, so that the sequence fits the
+        motion found (a start at rest moves slowly; the optimum does not).
 
     Returns
     -------
@@ -208,14 +215,23 @@ def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterat
                            int(opts["population"] if population is None else population),
                            float(opts["sigma"] if sigma is None else sigma), seed)
         else:
-            message = _scipy(evaluate, x0, method, max_iterations, max_evaluations)
+            for round_ in range(max(1, int(rounds)) if steps == "initial" else 1):
+                if round_ > 0:
+                    best = min(evaluate.rows[evaluate.round_start:], key=lambda r: r["value"])["theta"]
+                    problem.fix_steps(best)
+                    evaluate.round_start = len(evaluate.rows)
+                    x0 = evaluate.scaled(best)
+                message = _scipy(evaluate, x0, method, max_iterations, max_evaluations)
+                if len(evaluate.rows) >= max_evaluations:
+                    break
     finally:
         if bar is not None:
             bar.close()
-    best = min(evaluate.rows, key=lambda r: r["value"])
+    # The best of the last round: the values of one round share its step sequence.
+    best = min(evaluate.rows[evaluate.round_start:], key=lambda r: r["value"])
     terms = best["terms"] or problem.evaluate(best["theta"])["terms"]
     return OptimizationResult(theta=best["theta"], value=best["value"], terms=terms, evaluations=len(evaluate.rows),
-                              computed=evaluate.computed, wall_seconds=time.perf_counter() - start, message=message,
+                              round_start=evaluate.round_start, computed=evaluate.computed, wall_seconds=time.perf_counter() - start, message=message,
                               history=evaluate.rows)
 
 

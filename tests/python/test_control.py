@@ -124,3 +124,59 @@ def test_optimize_rejects_bad_arguments(problem):
         optimize(problem, "newton")
     with pytest.raises(ValueError, match="resume needs the history"):
         optimize(problem, resume=True)
+
+
+def write_problem(path, spec):
+    lines = []
+
+    def value(v):
+        if isinstance(v, bool):
+            return "true" if v else "false"
+        if isinstance(v, str):
+            return f'"{v}"'
+        if isinstance(v, dict):
+            return "{ " + ", ".join(f"{k} = {value(x)}" for k, x in v.items()) + " }"
+        if isinstance(v, list):
+            return "[" + ", ".join(value(x) for x in v) + "]"
+        return repr(v)
+
+    for table in ("body", "material", "floor", "run"):
+        lines.append(f"[{table}]")
+        lines += [f"{k} = {value(v)}" for k, v in spec[table].items()]
+    lines.append("[control]")
+    for key in ("torques", "objective"):
+        for entry in spec["control"][key]:
+            lines.append(f"[[control.{key}]]")
+            lines += [f"{k} = {value(v)}" for k, v in entry.items()]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def test_cli_optimize_writes_history_summary_and_figures(tmp_path):
+    from elastoslide.cli import main
+
+    problem = write_problem(tmp_path / "problem.toml", SPEC)
+    out = tmp_path / "out"
+    assert main(["optimize", str(problem), "--out", str(out), "--max-evaluations", "3", "--quiet"]) == 0
+    import json
+
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["evaluations"] == 3 and summary["method"] == "L-BFGS-B"
+    assert summary["best"]["value"] <= summary["initial"]["value"]
+    assert set(summary["best"]["theta"]) == set(Problem(SPEC).names)
+    assert len(list(csv.DictReader((out / "history.csv").open()))) == 3
+    for name in ("objective.png", "problem.toml", "best/results.h5", "best/programs.png", "best/trajectory.png"):
+        assert (out / name).is_file(), name
+    # --resume reads the three evaluations back and runs none of them again.
+    assert main(["optimize", str(problem), "--out", str(out), "--max-evaluations", "3", "--resume", "--quiet"]) == 0
+    assert json.loads((out / "summary.json").read_text())["computed"] == 0
+
+
+def test_cli_optimize_names_the_bad_key(tmp_path, capsys):
+    from elastoslide.cli import main
+
+    spec = copy.deepcopy(SPEC)
+    spec["control"]["objective"][0]["term"] = "speed"
+    problem = write_problem(tmp_path / "bad.toml", spec)
+    assert main(["optimize", str(problem), "--out", str(tmp_path / "out")]) == 2
+    assert "control.objective[0].term must be one of" in capsys.readouterr().err
