@@ -1,7 +1,9 @@
 """L-BFGS-B on exact gradients against CMA-ES on the paper's control problem (a), the largest
 lateral CoM displacement (examples/control_lateral.toml), from the same start and in one run:
-evaluations, wall time and the best objective of each, and the wall time L-BFGS-B took to
-reach CMA-ES's best. Writes bench/control_optimizers.json.
+evaluations, wall time and the best objective of each (in its own terms: L-BFGS-B's on the
+step sequence of its last round, CMA-ES's on each run's own steps, and both re-evaluated on
+their own steps), and the wall time L-BFGS-B took to reach CMA-ES's best. Writes
+bench/control_optimizers.json.
 
 Usage: python bench/control_optimizers.py [--evaluations N] [--out FILE]
 """
@@ -16,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from elastoslide.control import Problem
-from elastoslide.optimize import optimize
+from elastoslide.optimizers import optimize
 
 PRESET = Path(__file__).resolve().parents[1] / "examples" / "control_lateral.toml"
 
@@ -37,7 +39,9 @@ def main() -> None:
         walls = np.cumsum([row["wall_seconds"] for row in result.history])
         report[method] = {"best_value": result.value, "terms": result.terms, "evaluations": result.evaluations,
                           "wall_seconds": time.perf_counter() - start, "evaluation_seconds": float(walls[-1]),
-                          "message": result.message, "theta": result.theta.tolist()}
+                          "message": result.message, "theta": result.theta.tolist(),
+                          # Both bests on the steps their own runs choose: comparable across methods.
+                          "best_value_own_steps": problem.value(result.theta)}
     # When (wall time of its evaluations) L-BFGS-B first matched CMA-ES's best.
     target = runs["cma"].value
     values = np.array([row["value"] for row in runs["L-BFGS-B"].history])

@@ -27,6 +27,8 @@ from .specification import CheckpointMismatch
 from .statics import StaticResult, solve_static
 from .study import Parameter, Study
 from .study_file import load_study
+from .control import Problem as ControlProblem
+from .optimizers import optimize
 
 __version__ = "0.1.0"
 
@@ -34,6 +36,7 @@ __all__ = [
     "ActiveMoment",
     "Beam",
     "CheckpointMismatch",
+    "ControlProblem",
     "EndTorque",
     "HexMesh",
     "NeoHookean",
@@ -48,6 +51,7 @@ __all__ = [
     "StaticResult",
     "Study",
     "load_study",
+    "optimize",
     "programs",
     "solve_static",
 ]

@@ -1,7 +1,7 @@
 """``elastoslide optimize PROBLEM --out DIR``: an optimization into a directory.
 
 The directory holds ``problem.toml`` (the problem optimized), ``history.csv`` (every
-evaluation, see :mod:`elastoslide.optimize`; ``--resume`` continues from it),
+evaluation, see :mod:`elastoslide.optimizers`; ``--resume`` continues from it),
 ``objective.png`` (J per evaluation and the best so far), ``summary.json`` (the method,
 counts, wall time, the start's and the best θ and J with its terms), and ``best/``: the best
 parameters' run from the problem's start with the run figures (programs, trajectory, …) and
@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from .control import Problem
-from .optimize import optimize
+from .optimizers import optimize
 
 
 def optimize_case(problem_path, out, method: str | None = None, max_evaluations: int | None = None,
@@ -41,7 +41,7 @@ def optimize_case(problem_path, out, method: str | None = None, max_evaluations:
         "title": problem.config.title, "method": method, "message": result.message,
         "evaluations": result.evaluations, "computed": result.computed,
         "wall_seconds": round(time.perf_counter() - start, 3),
-        "steps": len(problem.step_times or []),
+        "steps": len(result.step_times) if result.step_times else None,
         "initial": {"value": first["value"], "theta": dict(zip(problem.names, map(float, first["theta"])))},
         "best": {"value": result.value, "evaluation": int(min(result.history, key=lambda r: r["value"])["evaluation"]),
                  "terms": {k: float(v) for k, v in result.terms.items()},

@@ -43,7 +43,9 @@ class OptimizationResult:
     evaluations : int
         Runs of the problem (the history's rows, including those read on resume).
     round_start : int
-        The first evaluation of the last round (its step sequence is that of `theta`'s value).
+        The first evaluation of the last round.
+    step_times : list of float or None
+        The step sequence of the last round, on which `value` was computed (None: each run's own).
     computed : int
         Runs done by this call (not read from the history).
     wall_seconds : float
@@ -59,6 +61,7 @@ class OptimizationResult:
     terms: dict
     evaluations: int
     round_start: int
+    step_times: list | None
     computed: int
     wall_seconds: float
     message: str
@@ -147,7 +150,7 @@ def _read_history(path: Path, problem: Problem) -> list:
 def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterations: int | None = None,
              max_evaluations: int | None = None, history=None, resume: bool = False, progress: bool = False,
              population: int | None = None, sigma: float | None = None, seed: int = 1,
-             steps: str = "initial", rounds: int = 2) -> OptimizationResult:
+             steps: str | None = None, round_evaluations: int | None = 30) -> OptimizationResult:
     """Minimize the problem's objective J(θ) within its bounds.
 
     Parameters
@@ -172,14 +175,20 @@ def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterat
         problem's; sigma 0.3 of each bound's range).
     seed : int
         CMA-ES's random seed.
-    steps : {"initial", "own"}
-        "initial": every evaluation takes the step sequence of the run at the start
-        (:meth:`Problem.fix_steps`), so that J is smooth in θ; "own": the problem's
-        :attr:`~Problem.step_times` as they are (None: each run chooses its steps).
-    rounds : int
-        With ``steps="initial"`` and a scipy method: after each round the steps are fixed
-        again at the best θ and the optimizer restarts from it, so that the sequence fits the
-        motion found (a start at rest moves slowly; the optimum does not).
+    steps : {"initial", "own"}, optional
+        "initial" (the default for scipy's methods): every evaluation of a round takes the
+        step sequence of the run at the round's start (:meth:`Problem.fix_steps`), so that J
+        is smooth in θ; "own" (the default for CMA-ES, which needs no smoothness): the
+        problem's :attr:`~Problem.step_times` as they are (None: each run chooses its steps).
+    round_evaluations : int or None
+        With ``steps="initial"`` and a scipy method: the evaluations of a round; after each
+        round the steps are fixed again at its best θ and the optimizer restarts from it, until
+        the budget is spent or a round does not improve on its start (None: one round). A
+        sequence fitted to the start (at rest, slow) is too coarse for the fast motion an
+        optimizer finds, which would exploit its discretization error (on problem (a) a first
+        round reached J = −6.7e-5 m that was −4.8e-5 m on the sequence of its own optimum).
+        The length of a round does not depend on the budget, so a resumed optimization with a
+        larger one retraces the same rounds.
 
     Returns
     -------
@@ -196,9 +205,11 @@ def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterat
     max_evaluations = int(opts["max_evaluations"] if max_evaluations is None else max_evaluations)
     if max_iterations < 1 or max_evaluations < 1:
         raise ValueError(f"max_iterations and max_evaluations must be >= 1, got {max_iterations}, {max_evaluations}")
+    steps = steps or ("own" if method == "cma" else "initial")
     if steps not in ("initial", "own"):
         raise ValueError(f"steps must be 'initial' or 'own', got {steps!r}")
     theta0 = problem.initial if theta0 is None else problem._checked(theta0)
+    held = problem.step_times  # restored on return: the rounds fix their own
     if steps == "initial":
         problem.fix_steps(theta0)
     bar = None
@@ -215,23 +226,28 @@ def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterat
                            int(opts["population"] if population is None else population),
                            float(opts["sigma"] if sigma is None else sigma), seed)
         else:
-            for round_ in range(max(1, int(rounds)) if steps == "initial" else 1):
-                if round_ > 0:
-                    best = min(evaluate.rows[evaluate.round_start:], key=lambda r: r["value"])["theta"]
-                    problem.fix_steps(best)
-                    evaluate.round_start = len(evaluate.rows)
-                    x0 = evaluate.scaled(best)
-                message = _scipy(evaluate, x0, method, max_iterations, max_evaluations)
-                if len(evaluate.rows) >= max_evaluations:
+            while True:
+                budget = min(max_evaluations, len(evaluate.rows) + (round_evaluations or max_evaluations))
+                message = _scipy(evaluate, x0, method, max_iterations, budget)
+                this_round = evaluate.rows[evaluate.round_start:]
+                best = min(this_round, key=lambda r: r["value"])
+                # Another round while the budget lasts and this one moved from its start.
+                if steps != "initial" or not round_evaluations or len(evaluate.rows) >= max_evaluations or \
+                        best["value"] >= this_round[0]["value"]:
                     break
+                problem.fix_steps(best["theta"])
+                evaluate.round_start = len(evaluate.rows)
+                x0 = evaluate.scaled(best["theta"])
     finally:
         if bar is not None:
             bar.close()
+        step_times, problem.step_times = problem.step_times, held
     # The best of the last round: the values of one round share its step sequence.
     best = min(evaluate.rows[evaluate.round_start:], key=lambda r: r["value"])
-    terms = best["terms"] or problem.evaluate(best["theta"])["terms"]
+    terms = best["terms"] or problem.evaluate(best["theta"], step_times=step_times)["terms"]
     return OptimizationResult(theta=best["theta"], value=best["value"], terms=terms, evaluations=len(evaluate.rows),
-                              round_start=evaluate.round_start, computed=evaluate.computed, wall_seconds=time.perf_counter() - start, message=message,
+                              round_start=evaluate.round_start, step_times=step_times, computed=evaluate.computed,
+                              wall_seconds=time.perf_counter() - start, message=message,
                               history=evaluate.rows)
 
 
