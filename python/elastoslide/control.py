@@ -199,6 +199,10 @@ class Problem:
         """J(θ) (the objective, minimized)."""
         return float(self.evaluate(theta)["value"])
 
+    def __call__(self, theta) -> float:
+        """J(θ): the problem as the population evaluator (:mod:`elastoslide.population`) calls it."""
+        return self.value(theta)
+
     def value_and_gradient(self, theta) -> tuple[float, np.ndarray]:
         """J(θ) and dJ/dθ, shape (n,)."""
         out = self.evaluate(theta, gradient=True)

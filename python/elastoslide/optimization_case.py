@@ -37,13 +37,14 @@ def optimize_case(problem_path, out, method: str | None = None, max_evaluations:
     result = optimize(problem, method, max_evaluations=max_evaluations, history=out / "history.csv",
                       resume=resume, progress=progress)
     first = result.history[0]
+    best_row = min(result.history[result.round_start:], key=lambda r: r["value"] if np.isfinite(r["value"]) else np.inf)
     summary = {
         "title": problem.config.title, "method": method, "message": result.message,
         "evaluations": result.evaluations, "computed": result.computed,
         "wall_seconds": round(time.perf_counter() - start, 3),
         "steps": len(result.step_times) if result.step_times else None,
         "initial": {"value": first["value"], "theta": dict(zip(problem.names, map(float, first["theta"])))},
-        "best": {"value": result.value, "evaluation": int(min(result.history, key=lambda r: r["value"])["evaluation"]),
+        "best": {"value": result.value, "evaluation": int(best_row["evaluation"]),
                  "terms": {k: float(v) for k, v in result.terms.items()},
                  "theta": dict(zip(problem.names, map(float, result.theta)))},
     }

@@ -94,13 +94,18 @@ class _Evaluator:
     def scaled(self, theta) -> np.ndarray:
         return ((np.asarray(theta, dtype=float) - self.problem.lower) / self.span)[self.free]
 
+    def cached(self, theta, gradient: bool):
+        """The history's row of θ (taken from the cache), or None."""
+        rows = [r for r in self.cache.get(tuple(theta), []) if r["gradient"] is not None or not gradient]
+        if not rows:
+            return None
+        self.cache[tuple(theta)].remove(rows[0])
+        return rows[0]
+
     def __call__(self, x, gradient: bool):
         theta = self.theta(x)
-        cached = [r for r in self.cache.get(tuple(theta), []) if r["gradient"] is not None or not gradient]
-        if cached:
-            row = cached[0]
-            self.cache[tuple(theta)].remove(row)
-        else:
+        row = self.cached(theta, gradient)
+        if row is None:
             start = time.perf_counter()
             out = self.problem.evaluate(theta, gradient=gradient)
             g = np.asarray(out["gradient"], dtype=float) if gradient else None
@@ -108,12 +113,35 @@ class _Evaluator:
                    "gradient_norm": float(np.linalg.norm(g)) if gradient else math.nan,
                    "wall_seconds": time.perf_counter() - start}
             self.computed += 1
+        return self.book(row, gradient)
+
+    def population(self, xs, client) -> list:
+        """J at each of `xs`, those not in the history evaluated as one population by the
+        design studies' evaluator (:func:`elastoslide.population.evaluate_population`: in this
+        process, or on a Dask `client`); each gets the population's wall time divided by its size."""
+        from .population import evaluate_population
+
+        thetas = [self.theta(x) for x in xs]
+        rows = [self.cached(theta, False) for theta in thetas]
+        todo = [k for k, row in enumerate(rows) if row is None]
+        if todo:
+            start = time.perf_counter()
+            done = evaluate_population(self.problem, [thetas[k] for k in todo], client)
+            wall = (time.perf_counter() - start) / len(todo)
+            for k, value in zip(todo, done.values):
+                rows[k] = {"value": float(value), "terms": {}, "theta": thetas[k], "gradient": None,
+                           "gradient_norm": math.nan, "wall_seconds": wall}
+            self.computed += len(todo)
+        return [self.book(row, False) for row in rows]
+
+    def book(self, row: dict, gradient: bool):
+        """Appends the evaluation to the history; J (and the scaled gradient)."""
         row = {**row, "evaluation": len(self.rows)}
         self.rows.append(row)
         self._append(row)
         if self.bar is not None:
             self.bar.update(1)
-            self.bar.set_postfix(J=f"{min(r['value'] for r in self.rows):.6g}")
+            self.bar.set_postfix(J=f"{min(_ordered(r) for r in self.rows):.6g}")
         if not gradient:
             return row["value"]
         return row["value"], row["gradient"][self.free] * self.span[self.free]
@@ -150,7 +178,7 @@ def _read_history(path: Path, problem: Problem) -> list:
 def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterations: int | None = None,
              max_evaluations: int | None = None, history=None, resume: bool = False, progress: bool = False,
              population: int | None = None, sigma: float | None = None, seed: int = 1,
-             steps: str | None = None, round_evaluations: int | None = 30) -> OptimizationResult:
+             steps: str | None = None, round_evaluations: int | None = 30, client=None) -> OptimizationResult:
     """Minimize the problem's objective J(θ) within its bounds.
 
     Parameters
@@ -190,6 +218,10 @@ def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterat
         The length of a round does not depend on the budget, so a resumed optimization with a
         larger one retraces the same rounds.
 
+    client : distributed.Client, optional
+        CMA-ES: evaluate each generation on this Dask cluster (see
+        :func:`elastoslide.distributed.dask_client`); None: in this process.
+
     Returns
     -------
     OptimizationResult
@@ -224,13 +256,13 @@ def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterat
         if method == "cma":
             message = _cma(evaluate, x0, max_iterations, max_evaluations,
                            int(opts["population"] if population is None else population),
-                           float(opts["sigma"] if sigma is None else sigma), seed)
+                           float(opts["sigma"] if sigma is None else sigma), seed, client)
         else:
             while True:
                 budget = min(max_evaluations, len(evaluate.rows) + (round_evaluations or max_evaluations))
                 message = _scipy(evaluate, x0, method, max_iterations, budget)
                 this_round = evaluate.rows[evaluate.round_start:]
-                best = min(this_round, key=lambda r: r["value"])
+                best = min(this_round, key=_ordered)
                 # Another round while the budget lasts and this one moved from its start.
                 if steps != "initial" or not round_evaluations or len(evaluate.rows) >= max_evaluations or \
                         best["value"] >= this_round[0]["value"]:
@@ -243,12 +275,17 @@ def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterat
             bar.close()
         step_times, problem.step_times = problem.step_times, held
     # The best of the last round: the values of one round share its step sequence.
-    best = min(evaluate.rows[evaluate.round_start:], key=lambda r: r["value"])
+    best = min(evaluate.rows[evaluate.round_start:], key=_ordered)
     terms = best["terms"] or problem.evaluate(best["theta"], step_times=step_times)["terms"]
     return OptimizationResult(theta=best["theta"], value=best["value"], terms=terms, evaluations=len(evaluate.rows),
                               round_start=evaluate.round_start, step_times=step_times, computed=evaluate.computed,
                               wall_seconds=time.perf_counter() - start, message=message,
                               history=evaluate.rows)
+
+
+def _ordered(row: dict) -> float:
+    """A row's J for comparisons, a failed run's (NaN) last."""
+    return row["value"] if math.isfinite(row["value"]) else math.inf
 
 
 class _Budget(Exception):
@@ -279,7 +316,7 @@ def _scipy(evaluate: _Evaluator, x0, method: str, max_iterations: int, max_evalu
 
 
 def _cma(evaluate: _Evaluator, x0, max_iterations: int, max_evaluations: int, population: int, sigma: float,
-         seed: int) -> str:
+         seed: int, client) -> str:
     import cma
 
     es = cma.CMAEvolutionStrategy(list(x0), sigma, {"bounds": [0.0, 1.0], "popsize": population, "seed": seed,
@@ -287,6 +324,9 @@ def _cma(evaluate: _Evaluator, x0, max_iterations: int, max_evaluations: int, po
                                                    "verbose": -9})
     while not es.stop() and len(evaluate.rows) + population <= max_evaluations:
         xs = es.ask()
-        es.tell(xs, [evaluate(x, False) for x in xs])
+        # A failed run (NaN) is the worst value of its generation.
+        values = np.array(evaluate.population(xs, client), dtype=float)
+        worst = np.nanmax(values) if np.isfinite(values).any() else 0.0
+        es.tell(xs, np.where(np.isfinite(values), values, worst + abs(worst) + 1.0).tolist())
     stop = es.stop()
     return ", ".join(f"{k} = {v}" for k, v in stop.items()) if stop else f"stopped after {len(evaluate.rows)} evaluations"

@@ -180,3 +180,11 @@ def test_cli_optimize_names_the_bad_key(tmp_path, capsys):
     problem = write_problem(tmp_path / "bad.toml", spec)
     assert main(["optimize", str(problem), "--out", str(tmp_path / "out")]) == 2
     assert "control.objective[0].term must be one of" in capsys.readouterr().err
+
+
+def test_cma_generations_go_through_the_population_evaluator(problem):
+    # CMA-ES's generations are evaluated by elastoslide.population (here in this process,
+    # client=None; a Dask client runs them on a cluster): the values are the problem's own.
+    result = optimize(problem, "cma", max_evaluations=4, population=4, seed=5)
+    assert [row["value"] for row in result.history] == pytest.approx(
+        [problem.value(row["theta"]) for row in result.history], rel=1e-12)
