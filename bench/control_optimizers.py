@@ -26,7 +26,7 @@ PRESET = Path(__file__).resolve().parents[1] / "examples" / "control_lateral.tom
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--lbfgsb-evaluations", type=int, default=60)
-    parser.add_argument("--cma-evaluations", type=int, default=300)
+    parser.add_argument("--cma-evaluations", type=int, default=200)
     parser.add_argument("--out", type=Path, default=Path(__file__).with_name("control_optimizers.json"))
     args = parser.parse_args()
     problem = Problem.from_toml(PRESET)

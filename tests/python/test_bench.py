@@ -35,7 +35,7 @@ def positive(x):
 
 
 def test_sections_present(report):
-    for key in ("machine", "kernel", "assembly", "cholmod", "B1", "scaling"):
+    for key in ("machine", "kernel", "assembly", "cholmod", "B1", "scaling", "control"):
         assert key in report, key
     assert report["quick"] is True
     # Quick mode skips the long runs.
@@ -155,3 +155,10 @@ def trapezoid(t, w, start, amplitude):
     if s <= rise + hold:
         return amplitude
     return amplitude * (rise + hold + fall - s) / fall
+
+
+def test_control(report):
+    c = report["control"]
+    assert c["parameters"] == 16 and c["t_end"] == 0.05
+    for key in ("steps", "forward_seconds", "gradient_seconds", "gradient_over_forward", "gradient_norm"):
+        assert positive(c[key]), (key, c[key])
