@@ -51,3 +51,15 @@ def test_readme_design_study_example_runs(tmp_path, monkeypatch):
     assert (tmp_path / "runs" / "study_coarse" / "heat_map_lateral_step_per_period.png").exists()
     best = namespace["strategy"].result
     assert best.fbest < 0 and 0.2e-3 <= best.xbest[0] <= 1.2e-3 and 0.35 <= best.xbest[1] <= 0.8
+
+
+def test_readme_control_example_runs(tmp_path, monkeypatch):
+    # The block reads examples/ and writes runs/ relative to the working directory.
+    shutil.copytree(README.parent / "examples", tmp_path / "examples")
+    (tmp_path / "runs").mkdir()
+    monkeypatch.chdir(tmp_path)
+    namespace = run_block(4)
+    problem, result = namespace["problem"], namespace["result"]
+    assert problem.size == 16 and namespace["gradient"].shape == (16,)
+    assert result.evaluations == 4 and result.value <= namespace["value"]
+    assert (tmp_path / "runs" / "control_history.csv").exists()
