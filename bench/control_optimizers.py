@@ -2,8 +2,8 @@
 lateral CoM displacement (examples/control_lateral.toml), from the same start and in one run:
 evaluations, wall time and the best objective of each (in its own terms: L-BFGS-B's on the
 step sequence of its last round, CMA-ES's on each run's own steps, and both re-evaluated on
-their own steps), and the wall time L-BFGS-B took to reach CMA-ES's best. Writes
-bench/control_optimizers.json.
+their own steps), the wall time L-BFGS-B took to reach CMA-ES's best, and the hybrid: L-BFGS-B from CMA-ES's
+best. Writes bench/control_optimizers.json.
 
 Usage: python bench/control_optimizers.py [--evaluations N] [--out FILE]
 """
@@ -27,6 +27,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--lbfgsb-evaluations", type=int, default=60)
     parser.add_argument("--cma-evaluations", type=int, default=200)
+    parser.add_argument("--polish-evaluations", type=int, default=30)
     parser.add_argument("--out", type=Path, default=Path(__file__).with_name("control_optimizers.json"))
     args = parser.parse_args()
     problem = Problem.from_toml(PRESET)
@@ -52,8 +53,15 @@ def main() -> None:
     report["lbfgsb_evaluations_to_cma_best"] = int(reached[0]) + 1 if reached.size else None
     report["lbfgsb_time_over_cma_time"] = (float(walls[reached[0]]) / report["cma"]["evaluation_seconds"]
                                            if reached.size else None)
+    # The hybrid: L-BFGS-B (one round of 30) from CMA-ES's best.
+    start = time.perf_counter()
+    polish = optimize(problem, "L-BFGS-B", theta0=runs["cma"].theta, max_evaluations=args.polish_evaluations)
+    report["cma_then_lbfgsb"] = {"best_value": polish.value, "best_value_own_steps": problem.value(polish.theta),
+                                 "terms": polish.terms, "evaluations": polish.evaluations,
+                                 "wall_seconds": time.perf_counter() - start, "message": polish.message,
+                                 "theta": polish.theta.tolist()}
     args.out.write_text(json.dumps(report, indent=2) + "\n")
-    print(json.dumps({k: v for k, v in report.items() if k not in ("L-BFGS-B", "cma")}, indent=2))
+    print(json.dumps({k: v for k, v in report.items() if k not in ("L-BFGS-B", "cma", "cma_then_lbfgsb")}, indent=2))
 
 
 if __name__ == "__main__":
