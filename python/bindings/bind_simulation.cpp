@@ -44,13 +44,25 @@ struct RunOptions {
 void define_simulation(py::module_& m) {
   const RunOptions defaults;
   py::class_<RoughPlane>(m, "RoughPlane", "Rigid plane Y = 0 with regularized Coulomb friction.")
-      .def(py::init([](Scalar mu, Scalar epsilon, const std::string& pressure, const std::string& law) {
-             return RoughPlane(mu, epsilon, parse_normal_pressure(pressure), parse_friction_law(law));
+      .def(py::init([](Scalar mu, Scalar epsilon, const std::string& pressure, const std::string& law,
+                       std::optional<Scalar> forward, std::optional<Scalar> backward, std::optional<Scalar> lateral,
+                       const std::string& form) {
+             // Body-frame coefficients not given take μ's value.
+             const FrictionCoefficients coefficients{forward.value_or(mu), backward.value_or(mu), lateral.value_or(mu)};
+             if (!forward && !backward && !lateral && form == "direction")
+               return RoughPlane(mu, epsilon, parse_normal_pressure(pressure), parse_friction_law(law));
+             return RoughPlane(coefficients, epsilon, parse_normal_pressure(pressure), parse_friction_law(law),
+                               parse_anisotropic_form(form));
            }),
            py::arg("mu") = 1.0, py::arg("epsilon") = 1e-4, py::arg("normal_pressure") = "weight",
-           py::arg("law") = "paper")
+           py::arg("law") = "paper", py::arg("forward") = py::none(), py::arg("backward") = py::none(),
+           py::arg("lateral") = py::none(), py::arg("form") = "direction")
       .def_property_readonly("law", [](const RoughPlane& p) { return friction_law_name(p.law); })
-      .def_readonly("mu", &RoughPlane::mu)
+      .def_property_readonly("form", [](const RoughPlane& p) { return anisotropic_form_name(p.form); })
+      .def_property_readonly("body_frame", &RoughPlane::body_frame)
+      .def_property_readonly("forward", [](const RoughPlane& p) { return p.coefficients.forward; })
+      .def_property_readonly("backward", [](const RoughPlane& p) { return p.coefficients.backward; })
+      .def_property_readonly("lateral", [](const RoughPlane& p) { return p.coefficients.lateral; })
       .def_readonly("epsilon", &RoughPlane::epsilon)
       .def_property_readonly("normal_pressure", [](const RoughPlane& p) {
         return p.normal_pressure == NormalPressure::weight ? "weight" : "reaction";

@@ -9,10 +9,18 @@ from .arguments import real, word
 class RoughPlane:
     """The plane Y = 0 with regularized Coulomb friction, t_T = −μ t_n Φ_ε(u̇_T).
 
+    Isotropic (the paper) unless ``forward``, ``backward`` or ``lateral`` is given:
+    then friction acts in the body frame at each contact point, the axis t being the
+    in-plane direction of F e_Z there and n = e_Y × t,
+    f = −N [μ_lat (ŭ·n) n + μ_long (ŭ·t) t], ŭ = Φ_ε(v), μ_long = ``forward`` when
+    sliding head-ward (v·t > 0), ``backward`` tail-ward, switched smoothly over
+    |v·t| < ε (cpp/elastoslide/contact/anisotropic_friction.hpp).
+
     Parameters
     ----------
     mu : float
-        Friction coefficient μ ≥ 0 (the paper: 1.0).
+        Friction coefficient μ ≥ 0 (the paper: 1.0); the default of ``forward``,
+        ``backward`` and ``lateral``.
     epsilon : float
         Regularization speed ε [m/s] > 0: below it friction acts as a viscous drag
         (a stuck body creeps at speeds of order ε); Coulomb's law as ε → 0. The default
@@ -27,15 +35,52 @@ class RoughPlane:
         ``"paper"``: the paper's (3.5), Φ_ε(v) = v/ε for |v| ≤ ε, v/|v| beyond. ``"smooth"``:
         a C¹ law with the same drag at small speeds, φ = s − s²/4 of s = |v|/ε up to
         |v| = 2ε and Coulomb's force beyond, whose tangent is continuous.
+    forward, backward, lateral : float, optional
+        Body-frame coefficients ≥ 0 along the axis head-ward, tail-ward and across it
+        (snakes: 1 : 1.5 : 2 roughly). Each defaults to ``mu``.
+    form : {"direction", "per_axis"}
+        ``"direction"``: the law above, isotropic when the three coefficients are equal.
+        ``"per_axis"``: each body-frame component regularized on its own,
+        f = −N [μ_lat φ_ε(v·n) n + μ_long φ_ε(v·t) t] (as rod simulators do); not
+        isotropic even with equal coefficients (√2 μ N sliding at 45° to the axis).
+
+    Body-frame friction makes the step matrix non-symmetric: the run then solves it
+    with UMFPACK's LU (``linear_solver="auto"``; ``"cholmod"`` is refused).
     """
 
-    def __init__(self, mu: float = 1.0, epsilon: float = 1e-4, normal_pressure: str = "weight", law: str = "paper"):
+    def __init__(self, mu: float = 1.0, epsilon: float = 1e-4, normal_pressure: str = "weight", law: str = "paper",
+                 *, forward: float | None = None, backward: float | None = None, lateral: float | None = None,
+                 form: str = "direction"):
+        optional = {k: None if v is None else real(v, k)
+                    for k, v in (("forward", forward), ("backward", backward), ("lateral", lateral))}
         self._plane = _core.RoughPlane(real(mu, "mu"), real(epsilon, "epsilon"), word(normal_pressure, "normal_pressure"),
-                                       word(law, "law"))
+                                       word(law, "law"), form=word(form, "form"), **optional)
 
     @property
-    def mu(self) -> float:
-        return self._plane.mu
+    def mu(self) -> float | None:
+        """The isotropic coefficient, or None when friction acts in the body frame."""
+        return None if self._plane.body_frame else self._plane.lateral
+
+    @property
+    def forward(self) -> float:
+        return self._plane.forward
+
+    @property
+    def backward(self) -> float:
+        return self._plane.backward
+
+    @property
+    def lateral(self) -> float:
+        return self._plane.lateral
+
+    @property
+    def form(self) -> str:
+        return self._plane.form
+
+    @property
+    def body_frame(self) -> bool:
+        """True if friction depends on the body's axis (anisotropic, or the per-axis form)."""
+        return self._plane.body_frame
 
     @property
     def epsilon(self) -> float:
@@ -50,5 +95,7 @@ class RoughPlane:
         return self._plane.law
 
     def __repr__(self) -> str:
-        return (f"RoughPlane(mu={self.mu}, epsilon={self.epsilon}, normal_pressure={self.normal_pressure!r}, "
+        friction = (f"forward={self.forward}, backward={self.backward}, lateral={self.lateral}, form={self.form!r}"
+                    if self.body_frame else f"mu={self.mu}")
+        return (f"RoughPlane({friction}, epsilon={self.epsilon}, normal_pressure={self.normal_pressure!r}, "
                 f"law={self.law!r})")

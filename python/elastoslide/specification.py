@@ -66,6 +66,15 @@ def _load(load, mesh) -> dict:
     raise ValueError(f"not a load: {load!r}")
 
 
+def _floor(floor) -> dict:
+    """The floor's parameters; the body-frame ones only when used (an isotropic floor's
+    text is that of the releases before them)."""
+    out = {"mu": floor.mu, "epsilon": floor.epsilon, "normal_pressure": floor.normal_pressure, "law": floor.law}
+    if floor.body_frame:
+        out.update(forward=floor.forward, backward=floor.backward, lateral=floor.lateral, form=floor.form)
+    return out
+
+
 def specification(simulation) -> dict:
     """Part name -> canonical JSON text of that part of `simulation`'s specification."""
     mesh = simulation.body
@@ -80,8 +89,7 @@ def specification(simulation) -> dict:
         "material": {"law": type(material).__name__, "young": material.young, "poisson": material.poisson,
                      "density": material.density},
         "loads": {"gravity": simulation.gravity, "loads": [_load(load, mesh) for load in simulation.loads]},
-        "floor": None if floor is None else {"mu": floor.mu, "epsilon": floor.epsilon,
-                                             "normal_pressure": floor.normal_pressure, "law": floor.law},
+        "floor": None if floor is None else _floor(floor),
         "integrator": {"integrator": simulation.integrator,
                        "alpha": simulation.alpha if simulation.integrator == "hht" else None,
                        "rho_infinity": simulation.rho_infinity if simulation.integrator == "bossak" else None},

@@ -382,3 +382,116 @@ TEST(PaperLikeRun, IncrementalSchemeDriftsFromNewton) {
 }
 
 }  // namespace
+
+// ---- Body-frame (anisotropic) friction: a stiff bar launched on the snake's floor ----
+
+namespace {
+
+const FrictionCoefficients snake{1.0, 1.5, 2.0};  // forward : backward : lateral
+
+// A stiff bar 0.04 × 0.01 × 0.01 m (axis Z) launched at `v0` (X, Z) on the body-frame
+// floor: the CoM velocity (X, Z) every 1e-4 s until t_end.
+std::vector<Vec2> launch(Vec2 v0, Scalar t_end, AnisotropicForm form = AnisotropicForm::direction) {
+  const HexMesh mesh = make_beam_mesh(0.04, 0.01, 0.01, 4, 1, 1);
+  DynamicLoads loads;
+  loads.gravity = g;
+  SimulationOptions options;
+  options.steps.dt_max = 1e-4;
+  Simulation sim(mesh, StVenantKirchhoff(stiff), ElementTechnology::stabilized,
+                 FloorSpec{RoughPlane(snake, 1e-4, NormalPressure::weight, FrictionLaw::paper, form)}, loads, options);
+  NodeArray velocity = NodeArray::Zero(mesh.num_nodes(), 3);
+  velocity.col(0).setConstant(v0[0]);
+  velocity.col(2).setConstant(v0[1]);
+  sim.initialize(nullptr, &velocity);
+  std::vector<Vec2> history{v0};
+  for (int k = 1; k * 1e-4 <= t_end + 1e-12; ++k) {
+    sim.advance(k * 1e-4);
+    const Vec3 v = sim.snapshot().com_velocity;
+    history.emplace_back(v[0], v[2]);
+  }
+  return history;
+}
+
+// The time the speed along `direction` first falls below 1e-3 of v0, by linear interpolation.
+Scalar stop_time(const std::vector<Vec2>& history, const Vec2& direction) {
+  const Scalar v0 = history[0].dot(direction);
+  for (std::size_t k = 1; k < history.size(); ++k)
+    if (history[k].dot(direction) < 1e-3 * v0) {
+      const Scalar a = history[k - 1].dot(direction), b = history[k].dot(direction);
+      return 1e-4 * (k - 1 + a / (a - b));
+    }
+  return -1;
+}
+
+}  // namespace
+
+TEST(BodyFrameFriction, BarDeceleratesAtTheAxisCoefficient) {
+  // Launched at 0.1 m/s head-ward, tail-ward and across: it stops after v0/(μ g), μ the
+  // forward, backward and lateral coefficient (1 %).
+  const Scalar v0 = 0.1;
+  const struct {
+    Vec2 direction;
+    Scalar mu;
+  } cases[] = {{Vec2(0, 1), snake.forward}, {Vec2(0, -1), snake.backward}, {Vec2(1, 0), snake.lateral}};
+  for (const auto& c : cases) {
+    const std::vector<Vec2> history = launch(v0 * c.direction, 1.2 * v0 / (c.mu * g));
+    const Scalar stop = stop_time(history, c.direction);
+    std::cout << "[body-frame bar] mu " << c.mu << ": stops at " << stop << " s (v0/(mu g) = " << v0 / (c.mu * g)
+              << ")\n";
+    EXPECT_NEAR(stop, v0 / (c.mu * g), 0.01 * v0 / (c.mu * g));
+  }
+}
+
+TEST(BodyFrameFriction, BarLaunchedObliquelyTurnsAsTheLawPredicts) {
+  // Launched at 45° to its axis (head-ward), the direction form decelerates it by
+  // −g (μ_lat v_X, μ_f v_Z)/|v|, so v_X/v_X0 = (v_Z/v_Z0)^(μ_lat/μ_f): the velocity turns
+  // toward the axis. Checked while v_Z > v_Z0/4 (1 % of v_X0); per-axis form: each
+  // component decelerates at its own μ g while both are beyond ε.
+  const Scalar v0 = 0.1 / std::sqrt(2.0), k = snake.lateral / snake.forward;
+  const std::vector<Vec2> direction = launch(Vec2(v0, v0), 0.006);
+  for (std::size_t i = 0; i < direction.size(); ++i) {
+    const Scalar vz = direction[i][1];
+    if (vz < 0.25 * v0) break;
+    EXPECT_NEAR(direction[i][0], v0 * std::pow(vz / v0, k), 0.01 * v0) << "t = " << 1e-4 * i;
+  }
+  const std::vector<Vec2> per_axis = launch(Vec2(v0, v0), 0.003, AnisotropicForm::per_axis);
+  const Scalar t = 0.003;
+  EXPECT_NEAR(per_axis.back()[0], v0 - snake.lateral * g * t, 0.01 * v0);
+  EXPECT_NEAR(per_axis.back()[1], v0 - snake.forward * g * t, 0.01 * v0);
+}
+
+TEST(BodyFrameFriction, NewtonConvergesQuadratically) {
+  // The paper beam (stiff) spinning under a couple at its middle of twice the lateral
+  // friction moment μ_lat m g l/4: the axis turns within each step and the points slide
+  // obliquely. Full Newton on the consistent, non-symmetric tangent (the smooth law, whose
+  // slope is continuous) converges at order 2: log(r_{k+1}/r_k)/log(r_k/r_{k-1}) ≥ 1.8 at
+  // the last iteration above the round-off floor (1e-9 of the first residual).
+  const Scalar l = 0.1;
+  const HexMesh mesh = make_beam_mesh(l, 0.005, 0.005, 10, 2, 2);
+  const Scalar m = stiff.density * l * 0.005 * 0.005;
+  DynamicLoads loads;
+  loads.gravity = g;
+  loads.couples = {SectionCouple(mesh, section_faces(mesh, l / 2))};
+  loads.couple_programs = {constant(2 * snake.lateral * m * g * l / 4)};
+  SimulationOptions options;
+  options.steps.adaptive = false;
+  options.steps.dt_max = 2e-3;
+  options.newton.reuse_factorization = false;
+  options.newton.residual_tolerance = 1e-12;  // ends at the round-off floor (increment_tolerance)
+  Simulation sim(mesh, StVenantKirchhoff(stiff), ElementTechnology::stabilized,
+                 FloorSpec{RoughPlane(snake, 1e-4, NormalPressure::weight, FrictionLaw::smooth, AnisotropicForm::direction)},
+                 loads, options);
+  sim.initialize(nullptr, nullptr);
+  sim.advance(0.04);
+  EXPECT_GT(std::abs(sim.snapshot().rotation), 0.01);  // it turns
+  sim.advance(0.042);
+  const std::vector<Scalar>& r = sim.last_newton_report().residual_norms;
+  std::cout << "[body-frame Newton] residuals:";
+  for (Scalar x : r) std::cout << " " << x;
+  std::cout << "\n";
+  std::size_t last = 0;
+  for (std::size_t k = 2; k < r.size(); ++k)
+    if (r[k] > 1e-9 * r[0]) last = k;
+  ASSERT_GE(last, 2u);
+  EXPECT_GE(std::log(r[last] / r[last - 1]) / std::log(r[last - 1] / r[last - 2]), 1.8);
+}

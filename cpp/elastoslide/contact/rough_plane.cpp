@@ -1,5 +1,6 @@
 #include "elastoslide/contact/rough_plane.hpp"
 
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -14,9 +15,20 @@ NormalPressure parse_normal_pressure(const std::string& name) {
   throw InputError("unknown normal_pressure '" + name + "': choose 'weight' or 'reaction'");
 }
 
-RoughPlane::RoughPlane(Scalar mu_, Scalar epsilon_, NormalPressure pressure, FrictionLaw law_)
-    : mu(mu_), epsilon(epsilon_), normal_pressure(pressure), law(law_) {
+namespace {
+Scalar checked_mu(Scalar mu) {
   require(std::isfinite(mu) && mu >= 0, "the friction coefficient mu must be finite and >= 0, got " + std::to_string(mu));
+  return mu;
+}
+}  // namespace
+
+RoughPlane::RoughPlane(Scalar mu, Scalar epsilon_, NormalPressure pressure, FrictionLaw law_)
+    : RoughPlane(FrictionCoefficients{checked_mu(mu), mu, mu}, epsilon_, pressure, law_, AnisotropicForm::direction) {}
+
+RoughPlane::RoughPlane(FrictionCoefficients coefficients_, Scalar epsilon_, NormalPressure pressure, FrictionLaw law_,
+                       AnisotropicForm form_)
+    : coefficients(coefficients_), epsilon(epsilon_), normal_pressure(pressure), law(law_), form(form_) {
+  coefficients.validate();
   require(std::isfinite(epsilon) && epsilon > 0,
           "the friction regularization epsilon must be a finite positive speed [m/s], got " + std::to_string(epsilon));
 }
@@ -28,10 +40,38 @@ ContactZone::ContactZone(const HexMesh& mesh, const std::vector<Face>& faces) {
     integrate_face(mesh, f, [&](const auto& local, const auto& n, const Vec3&, Scalar da) {
       for (int k = 0; k < 4; ++k) area[mesh.elements(f.element, local[k])] += n[k] * da;
     });
+  std::map<Index, std::map<Index, Scalar>> axis;  // node -> Σ_faces (area share · ∂N_m/∂Z) per node m
+  static constexpr Scalar corner_s[4] = {-1, 1, 1, -1}, corner_t[4] = {-1, -1, 1, 1};
+  for (const Face& f : faces) {
+    const auto& local = hex8::faces[f.local_face];
+    std::array<Scalar, 4> share{};
+    integrate_face(mesh, f, [&](const auto&, const auto& n, const Vec3&, Scalar da) {
+      for (int k = 0; k < 4; ++k) share[k] += n[k] * da;
+    });
+    const Mat83 x = mesh.element_nodes(f.element);
+    for (int k = 0; k < 4; ++k) {
+      const Scalar s = corner_s[k], t = corner_t[k];
+      const Eigen::Matrix<Scalar, 4, 2> dn{{-0.25 * (1 - t), -0.25 * (1 - s)}, {0.25 * (1 - t), -0.25 * (1 + s)},
+                                           {0.25 * (1 + t), 0.25 * (1 + s)}, {-0.25 * (1 + t), 0.25 * (1 - s)}};
+      Mat2 jac = Mat2::Zero();  // ∂(X, Z)/∂(s, t)
+      for (int m = 0; m < 4; ++m) {
+        jac.col(0) += dn(m, 0) * Vec2(x(local[m], 0), x(local[m], 2));
+        jac.col(1) += dn(m, 1) * Vec2(x(local[m], 0), x(local[m], 2));
+      }
+      require(std::abs(jac.determinant()) > 1e-12 * jac.squaredNorm(),
+              "a contact face must lie in a plane Y = const (element " + std::to_string(f.element) + ")");
+      const Eigen::Matrix<Scalar, 4, 2> grad = dn * jac.inverse();  // ∂N_m/∂(X, Z)
+      std::map<Index, Scalar>& row = axis[mesh.elements(f.element, local[k])];
+      for (int m = 0; m < 4; ++m) row[mesh.elements(f.element, local[m])] += share[k] * grad(m, 1);
+    }
+  }
   for (const auto& [node, a] : area) {
     nodes_.push_back(node);
     areas_.push_back(a);
     area_ += a;
+    std::vector<AxisTerm>& stencil = axis_.emplace_back();
+    for (const auto& [m, w] : axis[node])
+      if (w != 0) stencil.push_back({m, w / a});
   }
 }
 

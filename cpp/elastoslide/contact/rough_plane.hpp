@@ -1,7 +1,8 @@
 #pragma once
 /// @file rough_plane.hpp
 /// Bilateral contact of a body's bottom face with the rigid plane Y = 0, and planar
-/// regularized Coulomb friction on it (the paper's §3).
+/// regularized Coulomb friction on it (the paper's §3), isotropic or in the body frame
+/// (anisotropic_friction.hpp).
 ///
 /// The bottom face stays on the plane (u_Y = 0 there, the paper's bilateral contact).
 /// Friction is integrated with nodal (trapezoidal/Lobatto) quadrature: each bottom node
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "elastoslide/contact/anisotropic_friction.hpp"
 #include "elastoslide/contact/regularized_coulomb.hpp"
 #include "elastoslide/mesh/hex_mesh.hpp"
 
@@ -29,14 +31,22 @@ enum class NormalPressure { weight, reaction };
 /// "weight" | "reaction"; InputError naming the value otherwise.
 NormalPressure parse_normal_pressure(const std::string& name);
 
-/// Floor parameters: friction coefficient μ [-], regularization speed ε [m/s], the
-/// regularized law (regularized_coulomb.hpp).
+/// Floor parameters: friction coefficients [-] (one μ for the isotropic plane),
+/// regularization speed ε [m/s], the regularized law (regularized_coulomb.hpp) and the
+/// body-frame form (anisotropic_friction.hpp).
 struct RoughPlane {
-  Scalar mu = 1.0;
+  FrictionCoefficients coefficients;
   Scalar epsilon = 1e-4;
   NormalPressure normal_pressure = NormalPressure::weight;
   FrictionLaw law = FrictionLaw::paper;
-  RoughPlane(Scalar mu_, Scalar epsilon_, NormalPressure pressure, FrictionLaw law_ = FrictionLaw::paper);
+  AnisotropicForm form = AnisotropicForm::direction;
+  /// The isotropic plane of the paper: μ in every direction.
+  RoughPlane(Scalar mu, Scalar epsilon_, NormalPressure pressure, FrictionLaw law_ = FrictionLaw::paper);
+  RoughPlane(FrictionCoefficients coefficients_, Scalar epsilon_, NormalPressure pressure, FrictionLaw law_,
+             AnisotropicForm form_);
+  /// True if the friction depends on the body's axis (unequal coefficients, or the
+  /// per-axis form): its tangent is then non-symmetric.
+  bool body_frame() const { return form == AnisotropicForm::per_axis || !coefficients.isotropic(); }
 };
 
 /// The contact points of a body on the plane: nodes of a face set, lumped areas.
@@ -48,23 +58,42 @@ public:
   const std::vector<Scalar>& areas() const { return areas_; }  ///< A_a [m²]
   Scalar area() const { return area_; }                        ///< A = Σ A_a [m²]
 
+  /// The stencil of contact point c's axis: g_c = Σ_k weight_k x_{node_k} is F e_Z there,
+  /// the area-weighted mean over the faces at the node of ∂x/∂Z at that corner (constant
+  /// weights, so g is linear in the positions; in the reference g = e_Z).
+  struct AxisTerm {
+    Index node;
+    Scalar weight;  ///< [1/m]
+  };
+  const std::vector<AxisTerm>& axis_stencil(std::size_t c) const { return axis_[c]; }
+
 private:
   std::vector<Index> nodes_;
+  std::vector<std::vector<AxisTerm>> axis_;
   std::vector<Scalar> areas_;
   Scalar area_ = 0;
 };
 
-/// Friction force on one contact point and its derivative with respect to the
-/// sliding velocity: f = −μ N Φ_ε(v) [N], ∂f/∂v = −μ N ∂Φ/∂v [N·s/m].
+/// Friction force on one contact point and its derivatives with respect to the sliding
+/// velocity and the body's in-plane axis g there: isotropic, f = −μ N Φ_ε(v) [N],
+/// ∂f/∂v = −μ N ∂Φ/∂v [N·s/m], ∂f/∂g = 0; else body_frame_friction().
 struct ContactPointFriction {
   Vec2 force;
-  Mat2 damping;  ///< −∂f/∂v, symmetric positive semi-definite
+  Mat2 damping;         ///< −∂f/∂v; symmetric positive semi-definite when isotropic
+  Mat2 axis_stiffness;  ///< −∂f/∂g (zero when isotropic)
 };
 
-inline ContactPointFriction friction_at(const RoughPlane& plane, Scalar normal_force, const Vec2& velocity) {
-  const Scalar scale = plane.mu * std::max(normal_force, Scalar(0));
+/// `axis` (X, Z) is used only when plane.body_frame().
+inline ContactPointFriction friction_at(const RoughPlane& plane, Scalar normal_force, const Vec2& velocity,
+                                        const Vec2& axis = Vec2(0, 1)) {
+  if (plane.body_frame()) {
+    const BodyFrameFriction f = body_frame_friction(plane.law, plane.form, plane.coefficients, normal_force,
+                                                    plane.epsilon, velocity, axis);
+    return {f.force, f.damping, f.axis_stiffness};
+  }
+  const Scalar scale = plane.coefficients.lateral * std::max(normal_force, Scalar(0));
   const RegularizedDirection phi = regularized_direction(plane.law, velocity, plane.epsilon);
-  return {-scale * phi.value, scale * phi.derivative};
+  return {-scale * phi.value, scale * phi.derivative, Mat2::Zero()};
 }
 
 }  // namespace elastoslide

@@ -74,7 +74,11 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
   mass_entries_ = mass_;
   mass_entries_.prune(Scalar(0));
   tangent_ = model_->assembler().pattern();
-  solver_ = make_linear_solver(options_.linear_solver);
+  // Body-frame friction makes the step matrix non-symmetric (anisotropic_friction.hpp).
+  solver_ = make_linear_solver(plane_ && plane_->body_frame()
+                                   ? unsymmetric_solver_kind(options_.linear_solver,
+                                                             "body-frame (anisotropic) friction has a non-symmetric tangent")
+                                   : options_.linear_solver);
   solver_->analyze(tangent_);
 
   if (contact_) {
@@ -87,6 +91,17 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
       for (int i = 0; i < 2; ++i)
         for (int j = 0; j < 2; ++j) slots[2 * i + j] = model_->assembler().find_slot(eq[i], eq[j]);
       contact_slots_.push_back(slots);
+      // Slots coupling the point's friction to the nodes of its axis stencil.
+      std::vector<std::array<Index, 4>>& axis = axis_slots_.emplace_back();
+      for (const ContactZone::AxisTerm& term : contact_->axis_stencil(c)) {
+        std::array<Index, 4> s{};
+        for (int i = 0; i < 2; ++i)
+          for (int j = 0; j < 2; ++j) {
+            const Index col = dofs.equation(term.node, 2 * j);
+            s[2 * i + j] = eq[i] >= 0 && col >= 0 ? model_->assembler().find_slot(eq[i], col) : -1;
+          }
+        axis.push_back(s);
+      }
       weight_normal_.push_back(model_->total_mass() * loads_.gravity * contact_->areas()[c] / contact_->area());
     }
     reaction_normal_ = weight_normal_;
@@ -122,6 +137,14 @@ Vec2 Simulation::contact_velocity(const VecX& v, std::size_t c) const {
   return Vec2(eq[0] >= 0 ? v[eq[0]] : 0.0, eq[1] >= 0 ? v[eq[1]] : 0.0);
 }
 
+Vec2 Simulation::contact_axis(const NodeArray& u, std::size_t c) const {
+  Vec2 g = Vec2::Zero();
+  for (const ContactZone::AxisTerm& term : contact_->axis_stencil(c))
+    g += term.weight * Vec2(model_->mesh().nodes(term.node, 0) + u(term.node, 0),
+                            model_->mesh().nodes(term.node, 2) + u(term.node, 2));
+  return g;
+}
+
 // Force imbalance G = f_int − f_ext − f_C at (u, v) into `residual` and, if `tangent`,
 // its derivative tangent_scale (K + velocity_scale C) into the tangent (the caller adds
 // the mass part). `friction_force`, if given, receives f_C. Returns false if an element
@@ -151,8 +174,11 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
       plane_->normal_pressure == NormalPressure::weight ? weight_normal_ : reaction_normal_;
   last_normal_ = normal;
   last_damping_.resize(contact_->nodes().size());
+  const bool body_frame = plane_->body_frame();
   for (std::size_t c = 0; c < contact_->nodes().size(); ++c) {
-    const ContactPointFriction fr = friction_at(*plane_, normal[c], contact_velocity(v, c));
+    const ContactPointFriction fr = body_frame
+                                        ? friction_at(*plane_, normal[c], contact_velocity(v, c), contact_axis(u_full_, c))
+                                        : friction_at(*plane_, normal[c], contact_velocity(v, c));
     last_damping_[c] = fr.damping;
     const auto& eq = contact_equations_[c];
     for (int i = 0; i < 2; ++i) {
@@ -163,6 +189,13 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
       for (int j = 0; j < 2; ++j)
         if (eq[j] >= 0) tangent->valuePtr()[contact_slots_[c][2 * i + j]] += tangent_scale * velocity_scale * fr.damping(i, j);
     }
+    if (!tangent || !body_frame) continue;
+    // The axis turns with the body: −∂f/∂x_b = (−∂f/∂g) weight_b on the (X, Z) DOFs of b.
+    const auto& stencil = contact_->axis_stencil(c);
+    for (std::size_t k = 0; k < stencil.size(); ++k)
+      for (int ij = 0; ij < 4; ++ij)
+        if (axis_slots_[c][k][ij] >= 0)
+          tangent->valuePtr()[axis_slots_[c][k][ij]] += tangent_scale * stencil[k].weight * fr.axis_stiffness(ij / 2, ij % 2);
   }
   return true;
 }

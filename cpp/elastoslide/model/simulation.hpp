@@ -147,6 +147,8 @@ public:
   /// The step the controller would take next [s].
   Scalar step_size() const { return controller_.next(); }
   const std::vector<StepRecord>& steps() const { return steps_; }
+  /// Newton's report of the last step attempted (accepted or not).
+  const NewtonReport& last_newton_report() const { return report_; }
   /// Wall time and counts of assembly, factorization and solve over all advance() calls.
   const RunTimings& timings() const { return timings_; }
   const Model& model() const { return *model_; }
@@ -180,6 +182,8 @@ private:
   void factor_mass_and_set_acceleration();
   void update_reaction_normal(const VecX& u, const VecX& a, const LoadState& loads);
   Vec2 contact_velocity(const VecX& v, std::size_t c) const;
+  /// F e_Z's (X, Z) components at contact point c for the full displacement u.
+  Vec2 contact_axis(const NodeArray& u, std::size_t c) const;
 
   std::unique_ptr<Model> model_;
   /// The body's rotation about Y, by which a reused factor is turned with a spinning body
@@ -193,6 +197,7 @@ private:
   std::unique_ptr<LinearSolver> solver_;
   std::vector<std::array<Index, 2>> contact_equations_;  // free equations of (X, Z) per contact point
   std::vector<std::array<Index, 4>> contact_slots_;      // tangent slots of the 2×2 blocks
+  std::vector<std::vector<std::array<Index, 4>>> axis_slots_;  // per point, per axis-stencil node: its 2×2 slots
   std::vector<Scalar> weight_normal_;                    // N_a in "weight" mode
   std::vector<Scalar> reaction_normal_;                  // N_a in "reaction" mode, from the last accepted state
 

@@ -19,6 +19,12 @@ std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind) {
                    std::to_string(static_cast<int>(kind)));
 }
 
+LinearSolverKind unsymmetric_solver_kind(LinearSolverKind requested, const std::string& why) {
+  require(requested != LinearSolverKind::cholmod,
+          "the linear solver 'cholmod' needs a symmetric matrix, but " + why + ": choose 'umfpack' or 'auto'");
+  return LinearSolverKind::umfpack;
+}
+
 LinearSolverKind parse_linear_solver_kind(const std::string& name) {
   if (name == "cholmod") return LinearSolverKind::cholmod;
   if (name == "umfpack") return LinearSolverKind::umfpack;

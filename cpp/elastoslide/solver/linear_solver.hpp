@@ -50,6 +50,11 @@ enum class LinearSolverKind {
 /// A new solver of the given kind.
 std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind);
 
+/// The backend for matrices that are not symmetric (`why` says what makes them so):
+/// CHOLMOD reads one triangle only, so `automatic` becomes UMFPACK's LU.
+/// @throws InputError for `cholmod`, naming `why`.
+LinearSolverKind unsymmetric_solver_kind(LinearSolverKind requested, const std::string& why);
+
 /// "cholmod" | "umfpack" | "auto" -> the kind.
 /// @throws InputError naming the received value and the choices.
 LinearSolverKind parse_linear_solver_kind(const std::string& name);

@@ -1,0 +1,78 @@
+"""The floor's Python API (floor.py): the isotropic plane as before, body-frame
+(anisotropic) friction by coefficient, its config keys, named errors, and a stiff bar
+that decelerates at the coefficient of the axis it slides along."""
+
+import math
+
+import numpy as np
+import pytest
+
+import elastoslide as es
+from elastoslide.config import ConfigError, parse_config
+
+G = 9.81
+NAN = float("nan")
+STIFF = es.StVenantKirchhoff(young=1.7e10, poisson=0.48, density=1.7e3)
+
+
+def test_the_isotropic_plane_is_unchanged():
+    floor = es.RoughPlane(mu=0.8)
+    assert floor.mu == 0.8 and not floor.body_frame
+    assert (floor.forward, floor.backward, floor.lateral, floor.form) == (0.8, 0.8, 0.8, "direction")
+    assert repr(floor) == "RoughPlane(mu=0.8, epsilon=0.0001, normal_pressure='weight', law='paper')"
+
+
+def test_body_frame_coefficients_default_to_mu():
+    floor = es.RoughPlane(mu=1.0, backward=1.5, lateral=2.0)
+    assert floor.body_frame and floor.mu is None
+    assert (floor.forward, floor.backward, floor.lateral) == (1.0, 1.5, 2.0)
+    assert "forward=1.0, backward=1.5, lateral=2.0, form='direction'" in repr(floor)
+    # Equal coefficients in the direction form are the isotropic plane; the per-axis form never is.
+    assert not es.RoughPlane(forward=0.7, backward=0.7, lateral=0.7, mu=0.7).body_frame
+    assert es.RoughPlane(form="per_axis").body_frame
+
+
+@pytest.mark.parametrize("key, value, message", [
+    ("forward", -0.1, "forward friction coefficient must be finite and >= 0"),
+    ("backward", NAN, "backward friction coefficient must be finite and >= 0"),
+    ("lateral", float("inf"), "lateral friction coefficient must be finite and >= 0"),
+    ("lateral", "2", "lateral must be a number"),
+    ("form", "rod", "unknown anisotropic friction form 'rod'"),
+])
+def test_bad_coefficients_are_named(key, value, message):
+    with pytest.raises(ValueError, match=message):
+        es.RoughPlane(**{key: value})
+
+
+def config(floor: dict) -> dict:
+    return {"body": {"length": 0.04, "width": 0.01, "height": 0.01, "divisions": [4, 1, 1]},
+            "material": {"young": 1.7e10, "poisson": 0.48, "density": 1.7e3},
+            "floor": floor, "run": {"t_end": 0.01}}
+
+
+def test_config_floor_keys():
+    floor = parse_config(config({"forward": 1.0, "backward": 1.5, "lateral": 2.0, "form": "per_axis"})).floor
+    assert (floor.forward, floor.backward, floor.lateral, floor.form) == (1.0, 1.5, 2.0, "per_axis")
+    with pytest.raises(ConfigError, match="floor: the backward friction coefficient must be finite and >= 0"):
+        parse_config(config({"backward": -1.0}))
+    with pytest.raises(ConfigError, match="floor: unknown key 'side'"):
+        parse_config(config({"side": 2.0}))
+
+
+def test_cholmod_is_refused_for_a_non_symmetric_tangent():
+    bar = es.Beam(length=0.04, width=0.01, height=0.01, divisions=(4, 1, 1))
+    with pytest.raises(ValueError, match="'cholmod' needs a symmetric matrix, but body-frame"):
+        es.Simulation(bar, STIFF, es.RoughPlane(lateral=2.0), gravity=G).run(t_end=1e-3, linear_solver="cholmod")
+
+
+@pytest.mark.parametrize("velocity, mu", [((0.0, 0.0, 0.1), 1.0), ((0.0, 0.0, -0.1), 1.5), ((0.1, 0.0, 0.0), 2.0)])
+def test_a_stiff_bar_stops_after_v0_over_mu_g(velocity, mu):
+    # Head-ward, tail-ward, across: the forward, backward, lateral coefficient (1 %).
+    bar = es.Beam(length=0.04, width=0.01, height=0.01, divisions=(4, 1, 1))
+    floor = es.RoughPlane(forward=1.0, backward=1.5, lateral=2.0)
+    v0 = 0.1
+    res = es.Simulation(bar, STIFF, floor, gravity=G).run(t_end=1.2 * v0 / (mu * G), dt=1e-4, output_interval=1e-4,
+                                                         initial_velocity=velocity)
+    speed = np.abs(res.com_velocity[:, 0] + res.com_velocity[:, 2])
+    stop = res.time[np.argmax(speed < 1e-3 * v0)]
+    assert stop == pytest.approx(v0 / (mu * G), rel=0.01, abs=1e-4)
