@@ -135,8 +135,11 @@ void define_loads(py::module_& m) {
       .def(py::init<py::function>(), py::arg("function"));
 
   py::class_<ActiveMoment>(m, "ActiveMoment", "Internal active bending moment field as an active fibre stress.")
-      .def(py::init([](const HexMesh& mesh, std::shared_ptr<MomentField> field) { return ActiveMoment(mesh, field); }),
-           py::arg("mesh"), py::arg("field"))
+      .def(py::init([](const HexMesh& mesh, std::shared_ptr<MomentField> field, const std::string& axis) {
+             return ActiveMoment(mesh, field, parse_bending_axis(axis));
+           }),
+           py::arg("mesh"), py::arg("field"), py::arg("axis") = "Y")
+      .def_property_readonly("axis", [](const ActiveMoment& a) { return a.axis() == BendingAxis::Y ? "Y" : "X"; })
       .def_property_readonly("stations", &ActiveMoment::stations, "Z of the sampling stations [m]")
       .def(
           "sample",
@@ -146,8 +149,8 @@ void define_loads(py::module_& m) {
             return moments;
           },
           py::arg("t"), "M_a at the stations at time t [N·m].")
-      .def_property_readonly("centroid", &ActiveMoment::centroid, "X̄ [m]")
-      .def_property_readonly("second_moment", &ActiveMoment::second_moment, "I [m⁴]");
+      .def_property_readonly("centroid", &ActiveMoment::centroid, "X̄ (Ȳ about X) [m]")
+      .def_property_readonly("second_moment", &ActiveMoment::second_moment, "I (I_X about X) [m⁴]");
 }
 
 }  // namespace elastoslide::bindings

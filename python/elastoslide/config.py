@@ -73,7 +73,7 @@ LOADS = {
     "section_torque": {"z": (NUMBER, REQUIRED), "moment": (ANY, REQUIRED), "follower": (FLAG, True)},
     "nodal_force": {"nodes": (TEXT, REQUIRED), "force": ("a list of three numbers", REQUIRED),
                     "factor": (ANY, 1.0)},
-    "active_moment": {"moment": (ANY, REQUIRED)},
+    "active_moment": {"moment": (ANY, REQUIRED), "axis": (TEXT, "Y")},
 }
 PROGRAMS = {
     "constant": {"value": (NUMBER, REQUIRED)},
@@ -253,7 +253,7 @@ def make_load(entry, where: str):
         load = guarded(lambda: NodalForce(p["nodes"], p["force"], make_program(p["factor"], f"{where}.factor")),
                        where)
     else:
-        load = guarded(lambda: ActiveMoment(make_field(p["moment"], f"{where}.moment")), where)
+        load = guarded(lambda: ActiveMoment(make_field(p["moment"], f"{where}.moment"), p["axis"]), where)
     return load, label
 
 

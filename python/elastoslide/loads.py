@@ -114,13 +114,16 @@ class NodalForce:
 
 
 class ActiveMoment:
-    """An internal active (muscle) bending moment M_a(Z, t) about +Y [N·m].
+    """An internal active (muscle) bending moment M_a(Z, t) about +Y or +X [N·m].
 
-    Applied as an active fibre stress along the body's axis, linear across the width,
-    whose resultant on each cross-section is M_a: no net external force or torque, so
-    the muscles move the body only through friction. M_a > 0 tensions the +X side and
-    curves the body toward +X (a uniform M_a bends it as a tail couple −M_a with a head
-    couple +M_a would).
+    Applied as an active fibre stress along the body's axis, linear across the width
+    (about Y) or the height (about X), whose resultant on each cross-section is M_a: no
+    net external force or torque, so the muscles move the body only through friction.
+    About Y, M_a > 0 tensions the +X side and curves the body toward +X in the plane (a
+    uniform M_a bends it as a tail couple −M_a with a head couple +M_a would). About X,
+    M_a > 0 tensions the top and curves the body up, out of the plane (lifting; with
+    ``RoughPlane(contact="unilateral")`` parts of the body leave the floor). Both axes may
+    act together: two ActiveMoment loads.
 
     Parameters
     ----------
@@ -129,9 +132,11 @@ class ActiveMoment:
         ``programs.TravellingWave(...)``: a serpenoid wave. A callable ``m(z, t)``
         taking the array of sampling stations Z [m] and the time [s] and returning one
         moment per station (called once per step).
+    axis : {"Y", "X"}
+        The bending axis: ``"Y"`` in the plane (the default), ``"X"`` out of it.
     """
 
-    def __init__(self, moment):
+    def __init__(self, moment, axis: str = "Y"):
         if isinstance(moment, _core.MomentField):
             self.field = moment
         elif isinstance(moment, (_core.TimeProgram, Real)) and not isinstance(moment, bool):
@@ -141,13 +146,16 @@ class ActiveMoment:
         else:
             raise ValueError(f"moment must be a number, a program, a TravellingWave or a callable m(z, t), "
                              f"got {moment!r}")
+        if axis not in ("Y", "X"):
+            raise ValueError(f"axis must be 'Y' (in the plane) or 'X' (out of it), got {axis!r}")
         self.moment = moment
+        self.axis = axis
 
     def _active(self, mesh) -> _core.ActiveMoment:
-        return _core.ActiveMoment(mesh._mesh, self.field)
+        return _core.ActiveMoment(mesh._mesh, self.field, self.axis)
 
     def __repr__(self) -> str:
-        return f"ActiveMoment({self.moment!r})"
+        return f"ActiveMoment({self.moment!r})" if self.axis == "Y" else f"ActiveMoment({self.moment!r}, axis='X')"
 
 
 Torque = (EndTorque, SectionTorque)

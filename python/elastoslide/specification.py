@@ -58,11 +58,14 @@ def _load(load, mesh) -> dict:
         return {"type": "nodal_force", "nodes": _digest(np.asarray(load._node_ids(mesh), dtype=np.int64)),
                 "force": load.force.tolist(), "factor": _program(load.program, load.source)}
     if isinstance(load, ActiveMoment):
+        # The axis only when out of the plane: an in-plane moment's text is that of the
+        # releases before the axis.
+        axis = {} if load.axis == "Y" else {"axis": load.axis}
         if isinstance(load.field, _core.CallableField):
-            return {"type": "active_moment", "moment": _program(None, load.moment)}
+            return {"type": "active_moment", "moment": _program(None, load.moment), **axis}
         stations = load._active(mesh).stations
         values = np.array([load.field(stations, float(t)) for t in SAMPLE_TIMES[::16]])
-        return {"type": "active_moment", "moment": "field " + _digest(values)}
+        return {"type": "active_moment", "moment": "field " + _digest(values), **axis}
     raise ValueError(f"not a load: {load!r}")
 
 

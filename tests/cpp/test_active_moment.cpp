@@ -150,6 +150,50 @@ TEST(ActiveMoment, UniformMomentRollsAClampedBeamIntoTheElastica) {
   }
 }
 
+TEST(ActiveMoment, AboutXItsLeverIsTheHeight) {
+  // Out-of-plane bending: Ȳ = h/2, I_X = b h³/12 (here h ≠ b to tell them apart).
+  const HexMesh mesh = make_beam_mesh(l, b, 2 * h, 10, 2, 3);
+  const ActiveMoment active(mesh, uniform(1.0), BendingAxis::X);
+  EXPECT_NEAR(active.centroid(), h, 1e-15);
+  EXPECT_NEAR(active.second_moment(), b * std::pow(2 * h, 3) / 12, 1e-12 * b * std::pow(2 * h, 3) / 12);
+  EXPECT_EQ(parse_bending_axis("X"), BendingAxis::X);
+  EXPECT_THROW(parse_bending_axis("Z"), InputError);
+}
+
+TEST(ActiveMoment, UniformMomentAboutXRollsTheBeamUp) {
+  // Clamped tail, M_a = 2π E I_X / l about X (tensioning the top): the head centroid lies on
+  // the elastica circle in the YZ plane, curving up toward +Y (no gravity); the in-plane
+  // axis Y and this one together make the same arc in the plane of their resultant.
+  const HexMesh mesh = make_beam_mesh(l, b, h, 40, 2, 2);
+  std::vector<NodeComponent> clamp;
+  for (Index n : mesh.node_set("tail"))
+    for (int i = 0; i < 3; ++i) clamp.push_back({n, i});
+  const Scalar inertia = b * h * h * h / 12, m = 2 * M_PI * paper.young * inertia / l;
+  const std::vector<Index> head = mesh.node_set("head");
+  for (bool both : {false, true}) {
+    std::vector<ActiveMoment> active{ActiveMoment(mesh, uniform(both ? m / std::sqrt(2.0) : m), BendingAxis::X)};
+    if (both) active.emplace_back(mesh, uniform(m / std::sqrt(2.0)), BendingAxis::Y);
+    LoadState loads;
+    for (const ActiveMoment& a : active) a.sample(0, loads.active_moments.emplace_back());
+    const Model model(mesh, StVenantKirchhoff(paper), ElementTechnology::stabilized, clamp, {}, {}, active);
+    StaticOptions options;
+    options.steps = 20;
+    const StaticResult r = solve_static(model, loads, options);
+    ASSERT_TRUE(r.completed) << r.failure;
+    const std::size_t k = 4;  // a quarter of the load: θ = π/2
+    Vec3 tip = Vec3::Zero();
+    for (Index n : head) tip += (mesh.nodes.row(n) + r.displacements[k].row(n)).transpose() / head.size();
+    const Scalar theta = 2 * M_PI * r.load_factors[k], rise = l * (1 - std::cos(theta)) / theta;
+    // Alone: +rise in Y. Together (b = h, equal parts): rise/√2 toward +X and +Y.
+    const Vec3 expected = both ? Vec3(rise / std::sqrt(2.0), h / 2 + rise / std::sqrt(2.0), l * std::sin(theta) / theta)
+                               : Vec3(0, h / 2 + rise, l * std::sin(theta) / theta);
+    const Scalar error = (tip - expected).norm() / l;
+    std::cout << "[active about X" << (both ? " and Y" : "") << "] theta/pi = " << theta / M_PI
+              << "  tip error / l = " << error << "\n";
+    EXPECT_LT(error, 0.005);
+  }
+}
+
 struct FloatingRun {
   Scalar com_drift, angular_momentum, bend;  // max |c − c₀|, max |L| / Σ m_a |x_a − c| |v_a|, max |u_x|
 };

@@ -102,3 +102,38 @@ def test_a_callable_failing_mid_run_keeps_the_results(tmp_path):
     kept = error.value.results
     assert kept.interrupted and kept.time[-1] == pytest.approx(0.01)
     np.testing.assert_array_equal(es.Results.load(tmp_path / "run.h5").positions, kept.positions)
+
+
+def test_active_moment_about_x_lifts_a_floating_body_out_of_the_plane():
+    # About X the muscles bend the body in the YZ plane: a uniform positive moment raises
+    # its ends above its middle (no floor, no gravity), with no lateral motion; about both
+    # axes at once it bends in both planes. The centre of mass stays put.
+    ramp = es.programs.PiecewiseLinear([0, 0.02], [0, 2e-3])
+
+    def bend(loads):
+        sim = es.Simulation(beam(), es.StVenantKirchhoff(**PAPER), None, loads, gravity=0.0, integrator="midpoint")
+        return sim.run(t_end=0.03, dt=1e-3, output_interval=0.03, tolerance=1e-12)
+
+    lift = bend([es.ActiveMoment(ramp, axis="X")])
+    y, z = lift.positions[-1, :, 1], beam().nodes[:, 2]
+    ends, middle = y[(z < 1e-9) | (z > 0.1 - 1e-9)].mean(), y[np.abs(z - 0.05) < 1e-9].mean()
+    assert ends - middle > 1e-3 * 0.1
+    assert np.abs(lift.displacements[-1, :, 0]).max() < 1e-6 * 0.1  # no sideways bending: the Poisson strain only
+    np.testing.assert_allclose(lift.com[-1], lift.com[0], rtol=0, atol=1e-12)
+    both = bend([es.ActiveMoment(ramp, axis="X"), es.ActiveMoment(ramp)])
+    assert np.abs(both.displacements[-1, :, 0]).max() > 1e-4 * 0.1
+    np.testing.assert_allclose(both.displacements[-1, :, 1], lift.displacements[-1, :, 1], rtol=0.05, atol=1e-7)
+    assert repr(es.ActiveMoment(1.0, axis="X")) == "ActiveMoment(1.0, axis='X')"
+    with pytest.raises(ValueError, match="axis must be 'Y'"):
+        es.ActiveMoment(1.0, axis="Z")
+
+
+def test_config_active_moment_axis():
+    from elastoslide.config import ConfigError, parse_config
+    data = {"body": {"length": 0.1, "width": 0.005, "height": 0.005, "divisions": [10, 1, 1]},
+            "material": PAPER, "run": {"t_end": 0.01},
+            "loads": [{"type": "active_moment", "moment": 1e-3, "axis": "X"}]}
+    assert parse_config(data).loads[0].axis == "X"
+    data["loads"][0]["axis"] = "Z"
+    with pytest.raises(ConfigError, match=r"loads\[0\]: axis must be 'Y'"):
+        parse_config(data)

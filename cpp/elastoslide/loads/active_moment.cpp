@@ -7,7 +7,14 @@
 
 namespace elastoslide {
 
-ActiveMoment::ActiveMoment(const HexMesh& mesh, Field field) : field_(std::move(field)) {
+BendingAxis parse_bending_axis(const std::string& name) {
+  if (name == "Y") return BendingAxis::Y;
+  if (name == "X") return BendingAxis::X;
+  throw InputError("unknown active moment axis '" + name + "': choose 'Y' (in the plane) or 'X' (out of it)");
+}
+
+ActiveMoment::ActiveMoment(const HexMesh& mesh, Field field, BendingAxis axis) : field_(std::move(field)), axis_(axis) {
+  const int across = axis == BendingAxis::Y ? 0 : 1;  // the lever's coordinate: X, or Y about the X axis
   require(field_ != nullptr, "an active moment needs a moment field");
   const Index ne = mesh.num_elements();
   require(ne > 0, "an active moment needs a mesh with elements");
@@ -22,15 +29,15 @@ ActiveMoment::ActiveMoment(const HexMesh& mesh, Field field) : field_(std::move(
       points[8 * e + q] = x.transpose() * hex8::shape(rule[q].xi);
       dvol[8 * e + q] = g.dvol[q];
       volume += g.dvol[q];
-      first += g.dvol[q] * points[8 * e + q][0];
+      first += g.dvol[q] * points[8 * e + q][across];
     }
   }
   centroid_ = first / volume;
   const Scalar length = mesh.nodes.col(2).maxCoeff() - mesh.nodes.col(2).minCoeff();
   require(length > 0, "an active moment needs a body of non-zero length in Z");
-  for (std::size_t k = 0; k < points.size(); ++k) second_moment_ += dvol[k] * std::pow(points[k][0] - centroid_, 2);
+  for (std::size_t k = 0; k < points.size(); ++k) second_moment_ += dvol[k] * std::pow(points[k][across] - centroid_, 2);
   second_moment_ /= length;
-  require(second_moment_ > 0, "an active moment needs a body of non-zero width in X");
+  require(second_moment_ > 0, std::string("an active moment needs a body of non-zero extent in ") + (across ? "Y" : "X"));
 
   // Stations: the Gauss points' Z, merged within round-off of the body's length.
   std::vector<Scalar> z(points.size());
@@ -45,7 +52,7 @@ ActiveMoment::ActiveMoment(const HexMesh& mesh, Field field) : field_(std::move(
   for (std::size_t k = 0; k < points.size(); ++k) {
     const auto it = std::lower_bound(stations_.begin(), stations_.end(), z[k] - tol);
     station_of_[k] = static_cast<Index>(it - stations_.begin());
-    lever_[k] = (points[k][0] - centroid_) / second_moment_;
+    lever_[k] = (points[k][across] - centroid_) / second_moment_;
   }
 }
 

@@ -1,11 +1,15 @@
 #pragma once
 /// @file active_moment.hpp
-/// An internal active (muscle) bending moment M_a(Z, t) about +Y, applied as an active
-/// fibre stress along the body's axis: the second Piola–Kirchhoff stress
-///   S_a = σ_a e_Z ⊗ e_Z,   σ_a(X, Z, t) = M_a(Z, t) (X − X̄) / I,
+/// An internal active (muscle) bending moment M_a(Z, t) about the body's +Y axis (in the
+/// plane) or its lateral +X axis (out of the plane, lifting), applied as an active fibre
+/// stress along the body's axis: the second Piola–Kirchhoff stress
+///   S_a = σ_a e_Z ⊗ e_Z,   σ_a(X, Z, t) = M_a(Z, t) (X − X̄) / I   (axis Y),
 /// linear across the width, whose resultant on every cross-section is the bending
 /// moment M_a (∫ σ_a (X − X̄) dA = M_a) with no axial force. M_a > 0 tensions the +X
 /// side: the body curves toward +X, as under a tail couple −M_a with a head couple +M_a.
+/// About X the lever is the height instead, σ_a = M_a (Y − Ȳ) / I_X: M_a > 0 tensions the
+/// top (+Y) side and the body curves up, toward +Y (a clamped tail's head rises; a body
+/// lying on the floor raises its ends). Both may act together (two active moments).
 ///
 /// Being a stress, it adds ∫ σ_a E_ZZ dV to the potential, whose nodal forces
 ///   f_a = ∫ σ_a (∂N_a/∂Z) F e_Z dV
@@ -13,10 +17,12 @@
 /// symmetric): muscles move the body only through friction. The load stiffness is
 /// ∫ σ_a (∂N_a/∂Z)(∂N_b/∂Z) dV · 1 (symmetric, within the element).
 ///
-/// The body is taken as prismatic along Z: X̄ = ∫ X dV / V and I = ∫ (X − X̄)² dV / L,
+/// The body is taken as prismatic along Z: X̄ = ∫ X dV / V and I = ∫ (X − X̄)² dV / L (Y
+/// in place of X about the X axis),
 /// L its length (exact for the beam). σ_a is evaluated at the 2×2×2 Gauss points,
 /// with M_a sampled at their distinct Z (the stations).
 
+#include <string>
 #include <vector>
 
 #include "elastoslide/element/hex8.hpp"
@@ -25,16 +31,23 @@
 
 namespace elastoslide {
 
+/// The axis an active moment bends about: Y (in the plane) or X (out of it).
+enum class BendingAxis { Y, X };
+
+/// "Y" | "X"; InputError naming the value otherwise.
+BendingAxis parse_bending_axis(const std::string& name);
+
 class ActiveMoment {
 public:
-  ActiveMoment(const HexMesh& mesh, Field field);
+  ActiveMoment(const HexMesh& mesh, Field field, BendingAxis axis = BendingAxis::Y);
 
+  BendingAxis axis() const { return axis_; }
   /// Distinct Z of the Gauss points, increasing [m]: where M_a is sampled.
   const std::vector<Scalar>& stations() const { return stations_; }
   /// M_a at the stations at time t into `moments` [N·m].
   void sample(Scalar t, std::vector<Scalar>& moments) const { field_->sample(t, stations_, moments); }
-  Scalar centroid() const { return centroid_; }            ///< X̄ [m]
-  Scalar second_moment() const { return second_moment_; }  ///< I [m⁴]
+  Scalar centroid() const { return centroid_; }            ///< X̄ (Ȳ about X) [m]
+  Scalar second_moment() const { return second_moment_; }  ///< I (I_X about X) [m⁴]
 
   /// Adds element e's active nodal forces f_a (24) and, if `tangent`, their stiffness,
   /// for the moments `moments` at the stations; `geometry` is the element's, `u` its
@@ -44,6 +57,7 @@ public:
 
 private:
   Field field_;
+  BendingAxis axis_;
   std::vector<Scalar> stations_;
   std::vector<Index> station_of_;  // per Gauss point (8 e + q)
   std::vector<Scalar> lever_;      // (X_q − X̄) / I per Gauss point [1/m³]
