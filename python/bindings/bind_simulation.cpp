@@ -46,17 +46,21 @@ void define_simulation(py::module_& m) {
   py::class_<RoughPlane>(m, "RoughPlane", "Rigid plane Y = 0 with regularized Coulomb friction.")
       .def(py::init([](Scalar mu, Scalar epsilon, const std::string& pressure, const std::string& law,
                        std::optional<Scalar> forward, std::optional<Scalar> backward, std::optional<Scalar> lateral,
-                       const std::string& form) {
+                       const std::string& form, const std::string& contact, Scalar contact_stiffness) {
              // Body-frame coefficients not given take μ's value.
              const FrictionCoefficients coefficients{forward.value_or(mu), backward.value_or(mu), lateral.value_or(mu)};
-             if (!forward && !backward && !lateral && form == "direction")
+             if (!forward && !backward && !lateral && form == "direction" && contact == "bilateral" &&
+                 contact_stiffness == 0)
                return RoughPlane(mu, epsilon, parse_normal_pressure(pressure), parse_friction_law(law));
              return RoughPlane(coefficients, epsilon, parse_normal_pressure(pressure), parse_friction_law(law),
-                               parse_anisotropic_form(form));
+                               parse_anisotropic_form(form), parse_contact_kind(contact), contact_stiffness);
            }),
            py::arg("mu") = 1.0, py::arg("epsilon") = 1e-4, py::arg("normal_pressure") = "weight",
            py::arg("law") = "paper", py::arg("forward") = py::none(), py::arg("backward") = py::none(),
-           py::arg("lateral") = py::none(), py::arg("form") = "direction")
+           py::arg("lateral") = py::none(), py::arg("form") = "direction", py::arg("contact") = "bilateral",
+           py::arg("contact_stiffness") = 0.0)
+      .def_property_readonly("contact", [](const RoughPlane& p) { return contact_kind_name(p.contact); })
+      .def_readonly("contact_stiffness", &RoughPlane::contact_stiffness)
       .def_property_readonly("law", [](const RoughPlane& p) { return friction_law_name(p.law); })
       .def_property_readonly("form", [](const RoughPlane& p) { return anisotropic_form_name(p.form); })
       .def_property_readonly("body_frame", &RoughPlane::body_frame)

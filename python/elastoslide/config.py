@@ -6,8 +6,8 @@ Layout (see ``examples/*.toml``)::
     title = "..."                 # optional
     [body]      length, width, height, divisions = [nz, nx, ny]
     [material]  model = "st_venant_kirchhoff" | "neo_hookean", young, poisson, density
-    [floor]     mu, epsilon, normal_pressure, law, forward, backward, lateral, form
-                # omit the table for a floating body
+    [floor]     mu, epsilon, normal_pressure, law, forward, backward, lateral, form, contact,
+                contact_stiffness  # omit the table for a floating body
     [run]       t_end, tolerance, dt, adaptive, output_interval, integrator, rho_infinity, alpha,
                 gravity, element
     [output]    snapshot_times, magnify, vtk, gif
@@ -60,7 +60,8 @@ SCHEMA = {
                  "poisson": (NUMBER, REQUIRED), "density": (NUMBER, REQUIRED)},
     "floor": {"mu": (NUMBER, 1.0), "epsilon": (NUMBER, 1e-4), "normal_pressure": (TEXT, "weight"),
               "law": (TEXT, "paper"), "forward": (NUMBER, None), "backward": (NUMBER, None),
-              "lateral": (NUMBER, None), "form": (TEXT, "direction")},
+              "lateral": (NUMBER, None), "form": (TEXT, "direction"), "contact": (TEXT, "bilateral"),
+              "contact_stiffness": (NUMBER, 0.0)},
     "run": {"t_end": (NUMBER, REQUIRED), "tolerance": (NUMBER, DEFAULTS.tolerance), "dt": (NUMBER, None),
             "adaptive": (FLAG, DEFAULTS.adaptive), "output_interval": (NUMBER, None),
             "integrator": (TEXT, DEFAULTS.integrator), "rho_infinity": (NUMBER, DEFAULTS.rho_infinity),

@@ -44,17 +44,32 @@ class RoughPlane:
         f = −N [μ_lat φ_ε(v·n) n + μ_long φ_ε(v·t) t] (as rod simulators do); not
         isotropic even with equal coefficients (√2 μ N sliding at 45° to the axis).
 
-    Body-frame friction makes the step matrix non-symmetric: the run then solves it
-    with UMFPACK's LU (``linear_solver="auto"``; ``"cholmod"`` is refused).
+    contact : {"bilateral", "unilateral"}
+        ``"bilateral"`` (the paper): the bottom face stays on the plane, u_Y = 0 there.
+        ``"unilateral"``: the bottom nodes may leave the plane and touch down again; the
+        normal force of each is a penalty, N = k A max(0, −gap), computed inside each
+        Newton iteration (cpp/elastoslide/contact/penalty_contact.hpp), and friction uses
+        it. ``normal_pressure`` must then stay ``"weight"`` (it is not used). A run starts
+        from the static equilibrium on the contact (lift-off included), or from a given
+        displacement, e.g. above the plane.
+    contact_stiffness : float
+        The penalty k [Pa/m] (pressure per unit penetration) of unilateral contact; 0
+        (the default): 100 E / h, h = √(area) of the smallest bottom face, for which the
+        penetration is a hundredth of one element layer's compression.
+
+    Body-frame friction, and friction on unilateral contact, make the step matrix
+    non-symmetric: the run then solves it with UMFPACK's LU (``linear_solver="auto"``;
+    ``"cholmod"`` is refused).
     """
 
     def __init__(self, mu: float = 1.0, epsilon: float = 1e-4, normal_pressure: str = "weight", law: str = "paper",
                  *, forward: float | None = None, backward: float | None = None, lateral: float | None = None,
-                 form: str = "direction"):
+                 form: str = "direction", contact: str = "bilateral", contact_stiffness: float = 0.0):
         optional = {k: None if v is None else real(v, k)
                     for k, v in (("forward", forward), ("backward", backward), ("lateral", lateral))}
         self._plane = _core.RoughPlane(real(mu, "mu"), real(epsilon, "epsilon"), word(normal_pressure, "normal_pressure"),
-                                       word(law, "law"), form=word(form, "form"), **optional)
+                                       word(law, "law"), form=word(form, "form"), contact=word(contact, "contact"),
+                                       contact_stiffness=real(contact_stiffness, "contact_stiffness"), **optional)
 
     @property
     def mu(self) -> float | None:
@@ -78,6 +93,14 @@ class RoughPlane:
         return self._plane.form
 
     @property
+    def contact(self) -> str:
+        return self._plane.contact
+
+    @property
+    def contact_stiffness(self) -> float:
+        return self._plane.contact_stiffness
+
+    @property
     def body_frame(self) -> bool:
         """True if friction depends on the body's axis (anisotropic, or the per-axis form)."""
         return self._plane.body_frame
@@ -97,5 +120,7 @@ class RoughPlane:
     def __repr__(self) -> str:
         friction = (f"forward={self.forward}, backward={self.backward}, lateral={self.lateral}, form={self.form!r}"
                     if self.body_frame else f"mu={self.mu}")
+        contact = (f", contact='unilateral', contact_stiffness={self.contact_stiffness}"
+                   if self.contact == "unilateral" else "")
         return (f"RoughPlane({friction}, epsilon={self.epsilon}, normal_pressure={self.normal_pressure!r}, "
-                f"law={self.law!r})")
+                f"law={self.law!r}{contact})")

@@ -70,11 +70,13 @@ def _load(load, mesh) -> dict:
 
 
 def _floor(floor) -> dict:
-    """The floor's parameters; the body-frame ones only when used (an isotropic floor's
-    text is that of the releases before them)."""
+    """The floor's parameters; the body-frame and unilateral ones only when used (the
+    paper's floor's text is that of the releases before them)."""
     out = {"mu": floor.mu, "epsilon": floor.epsilon, "normal_pressure": floor.normal_pressure, "law": floor.law}
     if floor.body_frame:
         out.update(forward=floor.forward, backward=floor.backward, lateral=floor.lateral, form=floor.form)
+    if floor.contact == "unilateral":
+        out.update(contact=floor.contact, contact_stiffness=floor.contact_stiffness)
     return out
 
 

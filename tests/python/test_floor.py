@@ -76,3 +76,26 @@ def test_a_stiff_bar_stops_after_v0_over_mu_g(velocity, mu):
     speed = np.abs(res.com_velocity[:, 0] + res.com_velocity[:, 2])
     stop = res.time[np.argmax(speed < 1e-3 * v0)]
     assert stop == pytest.approx(v0 / (mu * G), rel=0.01, abs=1e-4)
+
+
+def test_unilateral_contact_api_and_errors():
+    floor = es.RoughPlane(contact="unilateral", contact_stiffness=1e12)
+    assert (floor.contact, floor.contact_stiffness, floor.mu) == ("unilateral", 1e12, 1.0)
+    assert repr(floor).endswith("contact='unilateral', contact_stiffness=1000000000000.0)")
+    assert es.RoughPlane().contact == "bilateral"
+    with pytest.raises(ValueError, match="unknown contact 'sticky'"):
+        es.RoughPlane(contact="sticky")
+    with pytest.raises(ValueError, match="contact stiffness must be finite and >= 0"):
+        es.RoughPlane(contact="unilateral", contact_stiffness=NAN)
+    with pytest.raises(ValueError, match="unilateral contact computes the normal pressure itself"):
+        es.RoughPlane(contact="unilateral", normal_pressure="reaction")
+    assert parse_config(config({"contact": "unilateral"})).floor.contact == "unilateral"
+
+
+def test_a_block_on_unilateral_contact_rests_on_its_weight():
+    # At rest the normal forces carry the weight (1e-9) and every bottom node is closed.
+    block = es.Beam(length=0.02, width=0.02, height=0.01, divisions=(4, 4, 2))
+    res = es.Simulation(block, STIFF, es.RoughPlane(contact="unilateral"), gravity=G).run(t_end=0.01)
+    weight = 1.7e3 * 0.02 * 0.02 * 0.01 * G
+    np.testing.assert_allclose(res.normal_force.sum(axis=1), weight, rtol=1e-9)
+    assert (res.normal_force > 0).all()

@@ -25,10 +25,30 @@ Scalar checked_mu(Scalar mu) {
 RoughPlane::RoughPlane(Scalar mu, Scalar epsilon_, NormalPressure pressure, FrictionLaw law_)
     : RoughPlane(FrictionCoefficients{checked_mu(mu), mu, mu}, epsilon_, pressure, law_, AnisotropicForm::direction) {}
 
+ContactKind parse_contact_kind(const std::string& name) {
+  if (name == "bilateral") return ContactKind::bilateral;
+  if (name == "unilateral") return ContactKind::unilateral;
+  throw InputError("unknown contact '" + name + "': choose 'bilateral' or 'unilateral'");
+}
+
+const char* contact_kind_name(ContactKind kind) { return kind == ContactKind::bilateral ? "bilateral" : "unilateral"; }
+
 RoughPlane::RoughPlane(FrictionCoefficients coefficients_, Scalar epsilon_, NormalPressure pressure, FrictionLaw law_,
-                       AnisotropicForm form_)
-    : coefficients(coefficients_), epsilon(epsilon_), normal_pressure(pressure), law(law_), form(form_) {
+                       AnisotropicForm form_, ContactKind contact_, Scalar contact_stiffness_)
+    : coefficients(coefficients_),
+      epsilon(epsilon_),
+      normal_pressure(pressure),
+      law(law_),
+      form(form_),
+      contact(contact_),
+      contact_stiffness(contact_stiffness_) {
   coefficients.validate();
+  require(std::isfinite(contact_stiffness) && contact_stiffness >= 0,
+          "the contact stiffness must be finite and >= 0 [Pa/m] (0: the default), got " +
+              std::to_string(contact_stiffness));
+  require(contact == ContactKind::bilateral || normal_pressure == NormalPressure::weight,
+          "normal_pressure 'reaction' is the bilateral constraint's: unilateral contact computes the normal "
+          "pressure itself (leave normal_pressure at 'weight')");
   require(std::isfinite(epsilon) && epsilon > 0,
           "the friction regularization epsilon must be a finite positive speed [m/s], got " + std::to_string(epsilon));
 }

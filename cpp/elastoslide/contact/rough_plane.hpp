@@ -1,7 +1,8 @@
 #pragma once
 /// @file rough_plane.hpp
-/// Bilateral contact of a body's bottom face with the rigid plane Y = 0, and planar
-/// regularized Coulomb friction on it (the paper's §3), isotropic or in the body frame
+/// Contact of a body's bottom face with the rigid plane Y = 0 — bilateral (the paper's) or
+/// unilateral with lift-off (penalty_contact.hpp) — and planar regularized Coulomb
+/// friction on it (the paper's §3), isotropic or in the body frame
 /// (anisotropic_friction.hpp).
 ///
 /// The bottom face stays on the plane (u_Y = 0 there, the paper's bilateral contact).
@@ -12,10 +13,11 @@
 /// discontinuous law produces on the low-order face (the known result for lumped
 /// vs. consistent contact/friction integration).
 ///
-/// Normal force N_a at each contact point:
+/// Normal force N_a at each contact point, bilateral contact:
 /// - weight: the body's weight per unit bottom area, N_a = m g A_a / A (the paper);
 /// - reaction: the reaction of the bilateral constraint at the node (Y component of
 ///   f_int + M a − f_ext there), clipped at zero; taken from the last accepted state.
+/// Unilateral contact: N_a from the penetration, N_a = k A_a max(0, −g_a), within Newton.
 
 #include <string>
 #include <vector>
@@ -31,6 +33,12 @@ enum class NormalPressure { weight, reaction };
 /// "weight" | "reaction"; InputError naming the value otherwise.
 NormalPressure parse_normal_pressure(const std::string& name);
 
+enum class ContactKind { bilateral, unilateral };
+
+/// "bilateral" | "unilateral"; InputError naming the value otherwise.
+ContactKind parse_contact_kind(const std::string& name);
+const char* contact_kind_name(ContactKind kind);
+
 /// Floor parameters: friction coefficients [-] (one μ for the isotropic plane),
 /// regularization speed ε [m/s], the regularized law (regularized_coulomb.hpp) and the
 /// body-frame form (anisotropic_friction.hpp).
@@ -40,10 +48,17 @@ struct RoughPlane {
   NormalPressure normal_pressure = NormalPressure::weight;
   FrictionLaw law = FrictionLaw::paper;
   AnisotropicForm form = AnisotropicForm::direction;
-  /// The isotropic plane of the paper: μ in every direction.
+  ContactKind contact = ContactKind::bilateral;
+  /// Unilateral contact's penalty stiffness k [Pa/m] (pressure per unit penetration);
+  /// 0: 100 E / h, E the body's Young's modulus, h = √A of its smallest contact face
+  /// (penalty_contact.hpp).
+  Scalar contact_stiffness = 0;
+  /// The isotropic plane of the paper: μ in every direction, bilateral contact.
   RoughPlane(Scalar mu, Scalar epsilon_, NormalPressure pressure, FrictionLaw law_ = FrictionLaw::paper);
+  /// InputError for unilateral contact with normal pressure "reaction" (the bilateral
+  /// constraint's): unilateral contact computes its own.
   RoughPlane(FrictionCoefficients coefficients_, Scalar epsilon_, NormalPressure pressure, FrictionLaw law_,
-             AnisotropicForm form_);
+             AnisotropicForm form_, ContactKind contact_ = ContactKind::bilateral, Scalar contact_stiffness_ = 0);
   /// True if the friction depends on the body's axis (unequal coefficients, or the
   /// per-axis form): its tangent is then non-symmetric.
   bool body_frame() const { return form == AnisotropicForm::per_axis || !coefficients.isotropic(); }

@@ -6,7 +6,9 @@
 #include <sstream>
 #include <cmath>
 
+#include "elastoslide/contact/penalty_contact.hpp"
 #include "elastoslide/error.hpp"
+#include "elastoslide/mesh/face_quadrature.hpp"
 #include "elastoslide/model/static_solver.hpp"
 #include "elastoslide/time/local_error.hpp"
 
@@ -17,7 +19,7 @@ namespace {
 std::vector<NodeComponent> dynamic_constraints(const HexMesh& mesh, const std::optional<FloorSpec>& floor,
                                                const std::vector<NodeComponent>& clamped) {
   std::vector<NodeComponent> held = clamped;
-  if (floor)
+  if (floor && floor->plane.contact == ContactKind::bilateral)
     for (Index n : nodes_of_faces(mesh, mesh.face_set(floor->face_set))) held.push_back({n, 1});
   return held;
 }
@@ -38,6 +40,51 @@ std::vector<NodeComponent> preload_pins(const HexMesh& mesh, const std::vector<I
   }
   return {{first, 0}, {first, 2}, {last, 0}};
 }
+
+// Static equilibrium on unilateral contact, r = f_int − f_ext − N e_Y on the contact points,
+// on a model whose constraints hold the in-plane rigid motion only. Solved by a primal-dual
+// active set iteration: Newton with the closed set fixed (each closed point a spring
+// k A (−g), whatever its sign), then the set updated to the points with g ≤ 0, until it
+// stays (a semi-smooth Newton on the penalty itself wanders where points flip, as the
+// penalty's forces dwarf the body's).
+struct UnilateralStatics {
+  const Model& model;
+  const LoadState& loads;
+  const std::vector<Index>& nodes;       // contact nodes
+  const std::vector<Scalar>& stiffness;  // k A_a per contact point [N/m]
+  std::vector<Index> equation, slot;     // Y equation of each point and its diagonal slot
+  std::vector<char> closed;
+
+  UnilateralStatics(const Model& m, const LoadState& l, const std::vector<Index>& n, const std::vector<Scalar>& k)
+      : model(m), loads(l), nodes(n), stiffness(k), closed(n.size(), 1) {
+    for (Index node : nodes) {
+      equation.push_back(model.dofs().equation(node, 1));
+      slot.push_back(equation.back() >= 0 ? model.assembler().find_slot(equation.back(), equation.back()) : -1);
+    }
+  }
+  Scalar gap(const NodeArray& u, std::size_t c) const { return model.mesh().nodes(nodes[c], 1) + u(nodes[c], 1); }
+  bool evaluate(const VecX& x, VecX& r, SparseMatrix* k) {
+    const NodeArray u = model.displacement_from_free(x, loads);
+    if (!model.evaluate(u, loads, r, k).admissible()) return false;
+    for (std::size_t c = 0; c < nodes.size(); ++c) {
+      if (equation[c] < 0 || !closed[c]) continue;
+      r[equation[c]] += stiffness[c] * gap(u, c);
+      if (k) k->valuePtr()[slot[c]] += stiffness[c];
+    }
+    return true;
+  }
+  /// Closes the points with g ≤ 0 and opens the others at x; true if the set changed.
+  bool update(const VecX& x) {
+    const NodeArray u = model.displacement_from_free(x, loads);
+    bool changed = false;
+    for (std::size_t c = 0; c < nodes.size(); ++c) {
+      const char now = gap(u, c) <= 0;
+      changed |= now != closed[c];
+      closed[c] = now;
+    }
+    return changed;
+  }
+};
 
 using Clock = std::chrono::steady_clock;
 
@@ -74,11 +121,14 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
   mass_entries_ = mass_;
   mass_entries_.prune(Scalar(0));
   tangent_ = model_->assembler().pattern();
-  // Body-frame friction makes the step matrix non-symmetric (anisotropic_friction.hpp).
-  solver_ = make_linear_solver(plane_ && plane_->body_frame()
-                                   ? unsymmetric_solver_kind(options_.linear_solver,
-                                                             "body-frame (anisotropic) friction has a non-symmetric tangent")
-                                   : options_.linear_solver);
+  // Body-frame friction (anisotropic_friction.hpp) and friction under a normal force that
+  // depends on the displacement (unilateral contact) make the step matrix non-symmetric.
+  const char* unsymmetric = !plane_                                       ? nullptr
+                            : plane_->body_frame()                        ? "body-frame (anisotropic) friction has a non-symmetric tangent"
+                            : plane_->contact == ContactKind::unilateral ? "friction on unilateral contact has a non-symmetric tangent"
+                                                                          : nullptr;
+  solver_ = make_linear_solver(unsymmetric ? unsymmetric_solver_kind(options_.linear_solver, unsymmetric)
+                                           : options_.linear_solver);
   solver_->analyze(tangent_);
 
   if (contact_) {
@@ -105,10 +155,41 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
       weight_normal_.push_back(model_->total_mass() * loads_.gravity * contact_->areas()[c] / contact_->area());
     }
     reaction_normal_ = weight_normal_;
+    if (plane_->contact == ContactKind::unilateral) set_up_unilateral_contact(floor->face_set);
   }
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::set_up_unilateral_contact(const std::string& face_set) {
+  // The default penalty: 100 E / h, h = √(area) of the smallest contact face (penalty_contact.hpp).
+  Scalar smallest = INFINITY;
+  for (const Face& f : model_->mesh().face_set(face_set)) {
+    Scalar area = 0;
+    integrate_face(model_->mesh(), f, [&](const auto&, const auto&, const Vec3&, Scalar da) { area += da; });
+    smallest = std::min(smallest, area);
+  }
+  const Scalar k = plane_->contact_stiffness > 0 ? plane_->contact_stiffness
+                                                  : 100 * constants_of(model_->material()).young / std::sqrt(smallest);
+  const DofMap& dofs = model_->dofs();
+  const std::size_t nc = contact_->nodes().size();
+  for (std::size_t c = 0; c < nc; ++c) {
+    const Index eq_y = dofs.equation(contact_->nodes()[c], 1);
+    const auto& eq = contact_equations_[c];
+    const auto slot = [&](Index row) { return row >= 0 && eq_y >= 0 ? model_->assembler().find_slot(row, eq_y) : -1; };
+    normal_equations_.push_back(eq_y);
+    normal_slots_.push_back({slot(eq_y), slot(eq[0]), slot(eq[1])});
+    normal_stiffness_.push_back(k * contact_->areas()[c]);
+  }
+  unilateral_normal_.assign(nc, 0);
+  normal_slope_.assign(nc, 0);
+  accepted_normal_.assign(nc, 0);
+}
+
+Scalar Simulation::unilateral_normal(const NodeArray& u, std::size_t c) const {
+  const Index n = contact_->nodes()[c];
+  return penalty_normal(model_->mesh().nodes(n, 1) + u(n, 1), normal_stiffness_[c]).force;
+}
 
 LoadState Simulation::loads_at(Scalar t) const {
   LoadState s;
@@ -168,10 +249,23 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
   if (friction_force) friction_force->setZero(u.size());
   if (!contact_) return true;
 
+  // Unilateral: the penalty force of the iterate, with its stiffness in the tangent.
+  const bool unilateral = plane_->contact == ContactKind::unilateral;
+  if (unilateral)
+    for (std::size_t c = 0; c < contact_->nodes().size(); ++c) {
+      const Index n = contact_->nodes()[c];
+      const NormalContact nc = penalty_normal(model_->mesh().nodes(n, 1) + u_full_(n, 1), normal_stiffness_[c]);
+      unilateral_normal_[c] = nc.force;
+      normal_slope_[c] = nc.stiffness;
+      if (normal_equations_[c] < 0) continue;
+      residual[normal_equations_[c]] -= nc.force;
+      if (tangent) tangent->valuePtr()[normal_slots_[c][0]] += tangent_scale * nc.stiffness;
+    }
   // "reaction": the constraint's reaction at the last accepted state (lagged one step, so
   // Newton's tangent stays consistent and the normal force cannot feed back within a step).
-  const std::vector<Scalar>& normal =
-      plane_->normal_pressure == NormalPressure::weight ? weight_normal_ : reaction_normal_;
+  const std::vector<Scalar>& normal = unilateral ? unilateral_normal_
+                                      : plane_->normal_pressure == NormalPressure::weight ? weight_normal_
+                                                                                          : reaction_normal_;
   last_normal_ = normal;
   last_damping_.resize(contact_->nodes().size());
   const bool body_frame = plane_->body_frame();
@@ -189,6 +283,11 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
       for (int j = 0; j < 2; ++j)
         if (eq[j] >= 0) tangent->valuePtr()[contact_slots_[c][2 * i + j]] += tangent_scale * velocity_scale * fr.damping(i, j);
     }
+    // Unilateral: friction ∝ N(u_Y), so −∂f/∂u_Y = (f/N) k A on a closed point.
+    if (tangent && unilateral && normal[c] > 0)
+      for (int i = 0; i < 2; ++i)
+        if (normal_slots_[c][1 + i] >= 0)
+          tangent->valuePtr()[normal_slots_[c][1 + i]] += tangent_scale * fr.force[i] * normal_slope_[c] / normal[c];
     if (!tangent || !body_frame) continue;
     // The axis turns with the body: −∂f/∂x_b = (−∂f/∂g) weight_b on the (X, Z) DOFs of b.
     const auto& stencil = contact_->axis_stencil(c);
@@ -228,7 +327,10 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
     require(displacement->rows() == n, "the initial displacement must have one row per node");
     u0 = *displacement;
   } else if (contact_ && loads_.gravity > 0) {
-    std::vector<NodeComponent> pinned = dynamic_constraints(model_->mesh(), FloorSpec{*plane_}, loads_.clamped);
+    // The preload holds the face on the plane; unilateral contact then settles on its penalty.
+    FloorSpec held{*plane_};
+    held.plane.contact = ContactKind::bilateral;
+    std::vector<NodeComponent> pinned = dynamic_constraints(model_->mesh(), held, loads_.clamped);
     const auto pins = preload_pins(model_->mesh(), contact_->nodes());
     pinned.insert(pinned.end(), pins.begin(), pins.end());
     const Model preload(model_->mesh(), model_->material(), model_->technology(), pinned, model_->couples(),
@@ -239,6 +341,29 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
     const StaticResult r = solve_static(preload, loads_at(0), statics);
     if (!r.completed) throw SolverError("the static preload under the weight failed: " + r.failure, 0.0);
     u0 = r.displacements.back();
+    if (plane_->contact == ContactKind::unilateral) {
+      std::vector<NodeComponent> in_plane = loads_.clamped;
+      in_plane.insert(in_plane.end(), pins.begin(), pins.end());
+      const Model statics(model_->mesh(), model_->material(), model_->technology(), in_plane, model_->couples(),
+                          model_->nodal_loads(), model_->active_moments());
+      const LoadState loads = loads_at(0);
+      UnilateralStatics system(statics, loads, contact_->nodes(), normal_stiffness_);
+      VecX x = statics.free_from_displacement(u0);
+      SparseMatrix tangent = statics.assembler().pattern();
+      const auto solver = make_linear_solver(options_.linear_solver);
+      solver->analyze(tangent);
+      const Scalar reference = std::max(statics.external_forces(u0, loads).norm(), Scalar(1e-300));
+      bool changed = true;
+      for (int round = 0; round < 50 && changed; ++round) {
+        const NewtonReport report = newton_solve(system, x, tangent, *solver, reference, NewtonOptions{});
+        if (!report.converged)
+          throw SolverError("the static preload on the unilateral contact failed: " + report.failure, 0.0);
+        changed = system.update(x);
+      }
+      if (changed) throw SolverError("the static preload on the unilateral contact cycles: its contact set still "
+                                     "changes after 50 rounds", 0.0);
+      u0 = statics.displacement_from_free(x, loads);
+    }
   }
   const NodeArray v0 = velocity ? *velocity : NodeArray::Zero(n, 3);
   require(v0.rows() == n, "the initial velocity must have one row per node");
@@ -254,6 +379,7 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   const LoadState loads = loads_at(0);
   if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the initial displacement inverts an element (det F <= 0)");
+  accepted_normal_ = unilateral_normal_;
   factor_mass_and_set_acceleration();
   if (contact_ && plane_->normal_pressure == NormalPressure::reaction) {
     // Start from the weight shares (the reaction at rest), then settle the reaction of
@@ -455,6 +581,15 @@ void Simulation::accept(const LoadState& loads) {
     friction_work += (friction_[k] + friction[k]) * du;
     active -= (f_active_.data()[global[k]] + f_active_step_.data()[global[k]]) * du;
   }
+  if (!normal_equations_.empty()) {
+    // Unilateral contact: the floor's normal force is an external force of the body.
+    for (std::size_t c = 0; c < normal_equations_.size(); ++c) {
+      const Index eq = normal_equations_[c];
+      const Scalar end = unilateral_normal(u_full_, c);
+      if (eq >= 0) external += (accepted_normal_[c] + end) * (u[eq] - u_[eq]);
+      accepted_normal_[c] = end;
+    }
+  }
   energy_.external_work += 0.5 * external;
   energy_.active_work += 0.5 * active;
   energy_.friction_dissipation -= 0.5 * friction_work;
@@ -578,6 +713,7 @@ void Simulation::restore(const SimulationState& s) {
   }
   if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the checkpoint's displacement inverts an element");
+  accepted_normal_ = unilateral_normal_;
   if (reaction) update_reaction_normal(u_, a_, loads);  // for the next step, as accept() does
   f_ext_ = model_->external_forces(model_->displacement_from_free(u_, loads), loads);
   f_active_ = model_->active_forces(model_->displacement_from_free(u_, loads), loads);
@@ -612,7 +748,7 @@ Snapshot Simulation::snapshot() const {
       s.sliding_velocity.row(c) = vc.transpose();
       const auto& eq = contact_equations_[c];
       for (int i = 0; i < 2; ++i) s.friction_traction(c, i) = eq[i] >= 0 ? friction_[eq[i]] / contact_->areas()[c] : 0.0;
-      s.normal_force[c] = last_normal_.empty() ? 0.0 : last_normal_[c];
+      s.normal_force[c] = !accepted_normal_.empty() ? accepted_normal_[c] : last_normal_.empty() ? 0.0 : last_normal_[c];
     }
   }
   return s;

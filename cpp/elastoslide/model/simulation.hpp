@@ -184,6 +184,10 @@ private:
   Vec2 contact_velocity(const VecX& v, std::size_t c) const;
   /// F e_Z's (X, Z) components at contact point c for the full displacement u.
   Vec2 contact_axis(const NodeArray& u, std::size_t c) const;
+  /// Unilateral contact: the penalty's equations, slots and stiffnesses (penalty_contact.hpp).
+  void set_up_unilateral_contact(const std::string& face_set);
+  /// N of contact point c at the full displacement u, unilateral contact [N].
+  Scalar unilateral_normal(const NodeArray& u, std::size_t c) const;
 
   std::unique_ptr<Model> model_;
   /// The body's rotation about Y, by which a reused factor is turned with a spinning body
@@ -200,6 +204,12 @@ private:
   std::vector<std::vector<std::array<Index, 4>>> axis_slots_;  // per point, per axis-stencil node: its 2×2 slots
   std::vector<Scalar> weight_normal_;                    // N_a in "weight" mode
   std::vector<Scalar> reaction_normal_;                  // N_a in "reaction" mode, from the last accepted state
+  // Unilateral contact (empty otherwise): per point the Y equation, the slots (Y,Y), (X,Y),
+  // (Z,Y), the penalty k A_a [N/m]; N_a and ∂N_a/∂(−u_Y) at the last evaluation; N_a at the
+  // accepted state.
+  std::vector<Index> normal_equations_;
+  std::vector<std::array<Index, 3>> normal_slots_;
+  std::vector<Scalar> normal_stiffness_, unilateral_normal_, normal_slope_, accepted_normal_;
 
   StepController controller_;
   Scalar size_ = 0;  // the body's largest extent [m]: the error tolerance's length
