@@ -21,6 +21,9 @@ py::dict snapshot_dict(const Snapshot& s) {
   d["sliding_velocity"] = s.sliding_velocity;
   d["friction_traction"] = s.friction_traction;
   d["normal_force"] = s.normal_force;
+  d["normal_pressure"] = s.normal_pressure;
+  d["gap"] = s.gap;
+  d["contact_state"] = s.contact_state;
   d["kinetic"] = s.energy.kinetic;
   d["strain"] = s.energy.strain;
   d["external_work"] = s.energy.external_work;

@@ -369,6 +369,46 @@ def plot_shapes(runs, times, title: str = "Body shape: centreline deflection fro
     return figure
 
 
+def section_contact_state(results):
+    """The contact state of each cross-section: the state most of its points are in (ties
+    go to the lower code: open before stick before slip).
+
+    Returns
+    -------
+    levels : (S,) ndarray
+        Reference Z of the sections [m].
+    state : (T, S) ndarray of int
+        0 open, 1 stick, 2 slip (``Results.contact_state``'s codes); −1 where the results
+        hold no states (files before layout 4).
+    """
+    levels, section = contact_sections(results)
+    members = np.eye(len(levels))[section]  # (C, S)
+    codes = np.asarray(results.contact_state)
+    counts = np.stack([(codes == k).astype(float) @ members for k in range(3)])  # (3, T, S)
+    state = counts.argmax(axis=0)
+    state[counts.sum(axis=0) == 0] = -1
+    return levels, state
+
+
+@house_style
+def plot_contact_state(results, title: str = "Contact state along the body") -> Figure:
+    """Space-time map of the contact state (open / stick / slip) of each cross-section
+    (:func:`section_contact_state`), tail at the bottom, head at the top."""
+    check_results(results, 2)
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+
+    levels, state = section_contact_state(results)
+    figure = new_figure((8, 4))
+    axes = figure.subplots()
+    colours = ListedColormap(["#dddddd", "#f0f0f0", "#3b75af", "#ef8636"])  # no data, open, stick, slip
+    mesh = axes.pcolormesh(results.time, levels, state.T, shading="nearest", cmap=colours,
+                           norm=BoundaryNorm([-1.5, -0.5, 0.5, 1.5, 2.5], colours.N))
+    bar = figure.colorbar(mesh, ax=axes, ticks=[-1, 0, 1, 2])
+    bar.ax.set_yticklabels(["no data", "open", "stick", "slip"])
+    axes.set(xlabel="t [s]", ylabel="reference $Z$ [m] (tail 0, head $l$)", title=title)
+    return figure
+
+
 def save_figure(figure: Figure, path) -> Path:
     """Write `figure` as PNG at `path` (dpi 150)."""
     path = Path(path)
@@ -381,9 +421,9 @@ def save_figures(results, directory, programs=None, snapshot_times=None, magnify
     """Write every figure of a run as PNG into `directory` (created if missing).
 
     Files: ``programs.png`` (only with `programs`), ``snapshots.png``, ``shapes.png``,
-    ``com.png``, ``trajectory.png``, ``sliding_velocity.png``, ``energies.png``, each
-    name preceded by `prefix`; a floating body (no contact points) has no snapshots,
-    shapes or sliding velocity.
+    ``com.png``, ``trajectory.png``, ``sliding_velocity.png``, ``contact_state.png``,
+    ``energies.png``, each name preceded by `prefix`; a floating body (no contact points)
+    has no snapshots, shapes, sliding velocity or contact state.
 
     Parameters
     ----------
@@ -416,6 +456,7 @@ def save_figures(results, directory, programs=None, snapshot_times=None, magnify
         "com": lambda: plot_com(results),
         "trajectory": lambda: plot_trajectory(results),
         "sliding_velocity": floor and (lambda: plot_sliding_velocity(results, snapshot_times[:PROFILE_COUNT])),
+        "contact_state": floor and (lambda: plot_contact_state(results)),
         "energies": lambda: plot_energies(results),
     }
     # One figure at a time: each is built, written and dropped (no pyplot registry
@@ -423,6 +464,6 @@ def save_figures(results, directory, programs=None, snapshot_times=None, magnify
     return [save_figure(make(), directory / f"{prefix}{name}.png") for name, make in figures.items() if make]
 
 
-__all__ = ["centreline_deflection", "com_displacement", "contact_sections", "plot_com", "plot_energies", "plot_programs",
-           "plot_shapes", "plot_sliding_velocity", "plot_snapshots", "plot_trajectory", "save_figure", "save_figures",
-           "section_sliding_speed", "top_view_outlines"]
+__all__ = ["centreline_deflection", "com_displacement", "contact_sections", "plot_com", "plot_contact_state",
+           "plot_energies", "plot_programs", "plot_shapes", "plot_sliding_velocity", "plot_snapshots", "plot_trajectory",
+           "save_figure", "save_figures", "section_contact_state", "section_sliding_speed", "top_view_outlines"]

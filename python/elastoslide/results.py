@@ -11,8 +11,10 @@ from pathlib import Path
 import numpy as np
 
 ENERGY_KEYS = ("kinetic", "strain", "external_work", "active_work", "friction_dissipation", "numerical")
-LAYOUT_VERSION = 3  # 3: attributes state and message, group specification/, rotation, step records
-READABLE_LAYOUTS = (2, 3)
+LAYOUT_VERSION = 4  # 3: attributes state and message, group specification/, rotation, step records; 4: contact
+READABLE_LAYOUTS = (2, 3, 4)  # outputs (gap, normal_pressure, contact_state)
+# Contact states (the core's ContactState): the codes of Results.contact_state.
+CONTACT_STATES = {0: "open", 1: "stick", 2: "slip"}
 # A run file's state: "running" from its creation until the run ends (a file left so was
 # written by a process that died: kill -9, power loss), then "complete", "interrupted"
 # (Ctrl-C) or "failed" (with the error's message).
@@ -29,7 +31,12 @@ _SERIES = {
     "sliding_velocity": ("sliding_velocity", lambda n, c: (c, 2)),
     "friction_traction": ("friction_traction", lambda n, c: (c, 2)),
     "normal_force": ("normal_force", lambda n, c: (c,)),
+    "normal_pressure": ("normal_pressure", lambda n, c: (c,)),
+    "gap": ("gap", lambda n, c: (c,)),
+    "contact_state": ("contact_state", lambda n, c: (c,)),
 }
+# The contact outputs of layout 4, and what a file of an earlier layout reads as.
+_CONTACT_SERIES = {"normal_pressure": np.nan, "gap": np.nan, "contact_state": -1}
 
 # Per-step records: HDF5 dataset steps/<name> (the core's step_records key) -> Results attribute, dtype.
 STEP_FIELDS = {
@@ -57,8 +64,8 @@ class ResultsWriter:
         self.file = h5py.File(path, "w")
         self.n, self.c = reference_nodes.shape[0], len(contact_nodes)
         # Free space an output needs on the disk: four times an output and a checkpoint
-        # (3 + 24 doubles a node), plus 1 MiB for the step records and HDF5's metadata.
-        self.reserve = 4 * 8 * (27 * self.n + 5 * self.c + 16) + 2**20
+        # (3 + 24 doubles a node, 8 a contact point), plus 1 MiB for the step records and HDF5's metadata.
+        self.reserve = 4 * 8 * (27 * self.n + 8 * self.c + 16) + 2**20
         f = self.file
         f.attrs["layout_version"] = LAYOUT_VERSION
         f.attrs["state"] = "running"
@@ -73,7 +80,7 @@ class ResultsWriter:
         f.create_dataset("time", shape=(0,), maxshape=(None,), dtype=float)
         for name, (_, shape) in _SERIES.items():
             tail = shape(self.n, self.c)
-            f.create_dataset(name, shape=(0,) + tail, maxshape=(None,) + tail, dtype=float,
+            f.create_dataset(name, shape=(0,) + tail, maxshape=(None,) + tail, dtype=_dtype(name),
                              chunks=(1,) + tail if tail else True)
         for key in ENERGY_KEYS:
             f.create_dataset(f"energy/{key}", shape=(0,), maxshape=(None,), dtype=float)
@@ -95,6 +102,7 @@ class ResultsWriter:
             g = f.create_group("checkpoint")
             for key, value in state.items():
                 g[key] = np.asarray(value)
+            f.flush()  # a process killed before the next output leaves this checkpoint readable
 
     def append(self, snapshot) -> None:
         """Add one output (and flush). A disk too full to take it is an OSError before
@@ -114,7 +122,7 @@ class ResultsWriter:
         for name, (key, shape) in _SERIES.items():
             d = f[name]
             d.resize((k + 1,) + d.shape[1:])
-            d[k] = np.asarray(snapshot[key], dtype=float).reshape(shape(self.n, self.c))
+            d[k] = np.asarray(snapshot[key], dtype=_dtype(name)).reshape(shape(self.n, self.c))
         for key in ENERGY_KEYS:
             d = f[f"energy/{key}"]
             d.resize((k + 1,))
@@ -134,6 +142,10 @@ class ResultsWriter:
             f.attrs["message"] = message
             f.attrs["interrupted"] = state != "complete"
             f.close()
+
+
+def _dtype(series: str):
+    return np.int8 if series == "contact_state" else float
 
 
 def _open(path):
@@ -170,6 +182,15 @@ class Results:
         (X, Z) components at each contact point [m/s], [Pa].
     normal_force : (T, C) ndarray
         Normal force N_a at each contact point [N].
+    normal_pressure : (T, C) ndarray
+        N_a over the point's lumped area A_a [Pa].
+    gap : (T, C) ndarray
+        Height Y + u_Y of each contact point above the plane [m] (0 under bilateral
+        contact; ≤ 0 by the penetration t_n/k where unilateral contact is closed).
+    contact_state : (T, C) ndarray of int8
+        0 open (off the plane), 1 stick (sliding below the regularization's knee: the
+        viscous drag below the Coulomb bound), 2 slip (at the bound); see
+        ``CONTACT_STATES``. NaN / −1 in files of layouts before 4.
     energy : dict of (T,) ndarray
         ``kinetic``, ``strain``, ``external_work``, ``active_work`` (the active
         moments'), ``friction_dissipation`` (since t = 0) and ``numerical`` (the
@@ -211,6 +232,9 @@ class Results:
     sliding_velocity: np.ndarray
     friction_traction: np.ndarray
     normal_force: np.ndarray
+    normal_pressure: np.ndarray = None
+    gap: np.ndarray = None
+    contact_state: np.ndarray = None
     energy: dict = field(default_factory=dict)
     step_time: np.ndarray = field(default_factory=lambda: np.zeros(0))
     step_dt: np.ndarray = field(default_factory=lambda: np.zeros(0))
@@ -222,6 +246,13 @@ class Results:
     message: str = ""
     timings: dict = field(default_factory=dict)
 
+    def __post_init__(self):
+        # Results built without the contact outputs (files before layout 4, by hand) hold
+        # NaN / −1 in them.
+        for name, missing in _CONTACT_SERIES.items():
+            if getattr(self, name) is None:
+                setattr(self, name, np.full(np.shape(self.normal_force), missing, dtype=_dtype(name)))
+
     @property
     def interrupted(self) -> bool:
         return self.state != "complete"
@@ -229,12 +260,13 @@ class Results:
     def save(self, path, elements=None) -> None:
         """Write to HDF5 (h5py). Layout: datasets ``time (T,)``, ``displacements``,
         ``velocities (T, N, 3)``, ``com``, ``com_velocity``, ``angular_momentum (T, 3)``, ``rotation (T,)``,
-        ``sliding_velocity``, ``friction_traction (T, C, 2)``, ``normal_force (T, C)``,
+        ``sliding_velocity``, ``friction_traction (T, C, 2)``, ``normal_force``, ``normal_pressure``,
+        ``gap (T, C)``, ``contact_state (T, C)`` (int8),
         group ``energy/`` (one ``(T,)`` dataset per term), group ``steps/`` (``time``,
         ``dt``, ``newton_iterations``, ``factorizations``, ``error``, ``rejections``),
         ``contact_nodes (C,)``, ``mesh/nodes (N, 3)``, ``mesh/elements (E, 8)``, group
         ``specification/`` (its attributes: the run's specification, see
-        :mod:`elastoslide.specification`; empty here); attributes ``layout_version`` (3),
+        :mod:`elastoslide.specification`; empty here); attributes ``layout_version`` (4),
         ``state``, ``message`` and ``interrupted``. Files written by a run also hold
         ``checkpoint/`` (the state at the last output), from which :meth:`Simulation.run`
         can resume."""
@@ -245,7 +277,8 @@ class Results:
                   "com_velocity": self.com_velocity, "angular_momentum": self.angular_momentum,
                   "rotation": self.rotation,
                   "sliding_velocity": self.sliding_velocity, "friction_traction": self.friction_traction,
-                  "normal_force": self.normal_force}
+                  "normal_force": self.normal_force, "normal_pressure": self.normal_pressure, "gap": self.gap,
+                  "contact_state": self.contact_state}
         for k, t in enumerate(self.time):
             snapshot = {key: value[k] for key, value in arrays.items()}
             snapshot.update({key: self.energy[key][k] for key in ENERGY_KEYS}, time=t)
@@ -276,6 +309,7 @@ class Results:
                 contact_nodes=f["contact_nodes"][...],
                 sliding_velocity=f["sliding_velocity"][...], friction_traction=f["friction_traction"][...],
                 normal_force=f["normal_force"][...],
+                **{name: f[name][...] for name in _CONTACT_SERIES if name in f},
                 energy={key: f[f"energy/{key}"][...] for key in ENERGY_KEYS},
                 **records,
                 state=str(f.attrs["state"]) if layout >= 3 else
@@ -324,6 +358,9 @@ class Results:
             sliding_velocity=stack("sliding_velocity", (c, 2)),
             friction_traction=stack("friction_traction", (c, 2)),
             normal_force=stack("normal_force", (c,)),
+            normal_pressure=stack("normal_pressure", (c,)),
+            gap=stack("gap", (c,)),
+            contact_state=stack("contact_state", (c,)).astype(np.int8),
             energy={k: np.array([s[k] for s in snapshots], dtype=float) for k in ENERGY_KEYS},
             **{attribute: np.asarray(steps[name], dtype=dtype) for name, (attribute, dtype) in STEP_FIELDS.items()},
             state=state, message=message,

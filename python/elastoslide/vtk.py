@@ -20,7 +20,8 @@ def write_vtk(results, body, material, directory, element: str = "stabilized") -
     """Write `results` as ``directory/results.pvd`` + ``results_NNNN.vtu``.
 
     Point data: displacement, velocity [m, m/s], and on the contact nodes the sliding
-    velocity and friction traction (zero elsewhere). Cell data: Green strain and Cauchy
+    velocity and friction traction (zero elsewhere), the normal pressure [Pa], the gap [m]
+    and the contact state (0 open, 1 stick, 2 slip; −1 off the contact zone). Cell data: Green strain and Cauchy
     stress [Pa] (3×3) at each element's mean deformation gradient, computed by the core.
     Returns the .pvd path.
     """
@@ -39,11 +40,14 @@ def write_vtk(results, body, material, directory, element: str = "stabilized") -
         sliding[results.contact_nodes, 2] = results.sliding_velocity[k, :, 1]
         traction[results.contact_nodes, 0] = results.friction_traction[k, :, 0]
         traction[results.contact_nodes, 2] = results.friction_traction[k, :, 1]
+        contact = {"normal_pressure": np.zeros(n), "gap": np.zeros(n), "contact_state": np.full(n, -1, np.int8)}
+        for name, values in contact.items():
+            values[results.contact_nodes] = getattr(results, name)[k]
         green, cauchy = model.element_strain_stress(results.displacements[k])
         mesh = meshio.Mesh(
             nodes, cells,
             point_data={"displacement": results.displacements[k], "velocity": results.velocities[k],
-                        "sliding_velocity": sliding, "friction_traction": traction},
+                        "sliding_velocity": sliding, "friction_traction": traction, **contact},
             cell_data={"green_strain": [_tensor(np.asarray(green)).reshape(-1, 9)],
                        "cauchy_stress": [_tensor(np.asarray(cauchy)).reshape(-1, 9)]},
         )

@@ -288,3 +288,39 @@ TEST(UnilateralContact, DroppedBlockLandsAndRestsOnItsWeight) {
   EXPECT_NEAR(low, weight, 1e-3 * weight);
   EXPECT_NEAR(high, weight, 1e-3 * weight);
 }
+
+TEST(UnilateralContact, SnapshotNamesTheOpenStuckAndSlidingPoints) {
+  // The strip lifted at its head (as above, 20 elements): points beyond the lift-off are
+  // open with a positive gap and no pressure; the others are closed (gap = −t_n/k ≤ 0)
+  // and stuck at rest; the pressure is N_a / A_a.
+  const Scalar l = 0.1, b = 0.005, h = 0.001, q = 1.7e3 * g * b * h;
+  const HexMesh mesh = make_beam_mesh(l, b, h, 20, 2, 1);
+  DynamicLoads loads;
+  loads.gravity = g;
+  const std::vector<Index> head = mesh.node_set("head");
+  loads.nodal_loads = {NodalLoad{head, Vec3(0, q * 0.0219 / head.size(), 0)}};
+  loads.nodal_programs = {constant(1.0)};
+  Simulation sim(mesh, StVenantKirchhoff(ElasticConstants(1.7e8, 0.48, 1.7e3)), ElementTechnology::stabilized,
+                 FloorSpec{unilateral()}, loads, SimulationOptions{});
+  sim.initialize(nullptr, nullptr);
+  const Snapshot s = sim.snapshot();
+  const ContactZone& zone = *sim.contact();
+  int open = 0;
+  for (std::size_t c = 0; c < zone.nodes().size(); ++c) {
+    EXPECT_DOUBLE_EQ(s.normal_pressure[c], s.normal_force[c] / zone.areas()[c]);
+    if (s.contact_state[c] == static_cast<int>(ContactState::open)) {
+      ++open;
+      EXPECT_GT(s.gap[c], 0);
+      EXPECT_EQ(s.normal_force[c], 0);
+    } else {
+      EXPECT_EQ(s.contact_state[c], static_cast<int>(ContactState::stick));
+      EXPECT_LE(s.gap[c], 0);
+    }
+  }
+  // The sections beyond the lift-off (a = 43.8 mm, sections every 5 mm): 9, or 10 with the
+  // one beside the touch-down section, which may stand off the floor by round-off.
+  EXPECT_TRUE(open == 3 * 9 || open == 3 * 10) << open;
+  const RoughPlane plane = unilateral();
+  EXPECT_EQ(contact_state(plane, 0.0, Vec2(0, 2e-4)), ContactState::slip);
+  EXPECT_EQ(contact_state(plane, 0.0, Vec2(5e-5, 0)), ContactState::stick);
+}

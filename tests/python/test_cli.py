@@ -67,7 +67,8 @@ def test_run_directory_holds_valid_files(run_dir):
         np.testing.assert_array_equal(getattr(back, name), getattr(results, name))
     for key, values in results.energy.items():
         np.testing.assert_array_equal(back.energy[key], values)
-    for name in ("programs", "snapshots", "shapes", "com", "trajectory", "sliding_velocity", "energies"):
+    for name in ("programs", "snapshots", "shapes", "com", "trajectory", "sliding_velocity", "contact_state",
+                 "energies"):
         image = imread(out / f"{name}.png")
         assert image.shape[0] > 100 and image.shape[1] > 100 and image.std() > 0
     with Image.open(out / "top_view.gif") as gif:

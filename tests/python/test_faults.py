@@ -298,7 +298,8 @@ def snapshot_arrays(res):
     arrays = {"displacement": res.displacements, "velocity": res.velocities, "com": res.com,
               "com_velocity": res.com_velocity, "angular_momentum": res.angular_momentum, "rotation": res.rotation,
               "sliding_velocity": res.sliding_velocity, "friction_traction": res.friction_traction,
-              "normal_force": res.normal_force, "time": res.time}
+              "normal_force": res.normal_force, "normal_pressure": res.normal_pressure, "gap": res.gap,
+              "contact_state": res.contact_state, "time": res.time}
     arrays.update(res.energy)
     return arrays
 

@@ -200,7 +200,7 @@ def test_save_figures_writes_readable_pngs(run, tmp_path):
     programs = {"M1": es.programs.Sine(-2e-3, 0.1), "M2": es.programs.Sine(2e-3, 0.1)}
     paths = plots.save_figures(run, tmp_path / "figures", programs=programs, snapshot_times=[0.0, 0.05],
                                magnify=5.0, prefix="I_")
-    names = ["programs", "snapshots", "shapes", "com", "trajectory", "sliding_velocity", "energies"]
+    names = ["programs", "snapshots", "shapes", "com", "trajectory", "sliding_velocity", "contact_state", "energies"]
     assert [p.name for p in paths] == [f"I_{name}.png" for name in names]
     for path in paths:
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

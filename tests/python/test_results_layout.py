@@ -23,11 +23,13 @@ def test_hdf5_layout_as_written(tmp_path):
     s = len(res.step_dt)
     with h5py.File(path, "r") as f:
         assert set(f) == {"time", "displacements", "velocities", "com", "com_velocity", "angular_momentum",
-                          "rotation", "sliding_velocity", "friction_traction", "normal_force", "energy", "steps",
+                          "rotation", "sliding_velocity", "friction_traction", "normal_force", "normal_pressure",
+                          "gap", "contact_state", "energy", "steps",
                           "contact_nodes", "mesh", "checkpoint", "specification"}
         shapes = {"time": (t,), "displacements": (t, n, 3), "velocities": (t, n, 3), "com": (t, 3),
                   "com_velocity": (t, 3), "angular_momentum": (t, 3), "rotation": (t,), "sliding_velocity": (t, c, 2),
-                  "friction_traction": (t, c, 2), "normal_force": (t, c), "contact_nodes": (c,),
+                  "friction_traction": (t, c, 2), "normal_force": (t, c), "normal_pressure": (t, c), "gap": (t, c),
+                  "contact_state": (t, c), "contact_nodes": (c,),
                   "mesh/nodes": (n, 3), "mesh/elements": (e, 8), "steps/time": (s,), "steps/dt": (s,),
                   "steps/newton_iterations": (s,), "steps/factorizations": (s,), "steps/error": (s,),
                   "steps/rejections": (s,)}
@@ -37,7 +39,8 @@ def test_hdf5_layout_as_written(tmp_path):
                                     "numerical"}
         assert all(f[f"energy/{key}"].shape == (t,) for key in f["energy"])
         assert set(f["steps"]) == {"time", "dt", "newton_iterations", "factorizations", "error", "rejections"} and set(f["mesh"]) == {"nodes", "elements"}
-        assert dict(f.attrs) == {"layout_version": 3, "state": "complete", "message": "", "interrupted": False}
+        assert f["contact_state"].dtype == np.int8
+        assert dict(f.attrs) == {"layout_version": 4, "state": "complete", "message": "", "interrupted": False}
         spec = f["specification"].attrs
         assert set(spec) == {"model", "material", "loads", "floor", "integrator"}
         assert json.loads(spec["material"]) == {"law": "StVenantKirchhoff", "young": 1.7e8, "poisson": 0.48,

@@ -89,6 +89,18 @@ private:
   Scalar area_ = 0;
 };
 
+/// The state of a contact point: open (off the plane: unilateral contact with gap > 0),
+/// stick (sliding slower than the regularization's knee, where friction is the viscous
+/// drag below the Coulomb bound: |v| < ε for the paper's law, 2ε for the smooth one) or
+/// slip (at the Coulomb bound).
+enum class ContactState { open = 0, stick = 1, slip = 2 };
+
+inline ContactState contact_state(const RoughPlane& plane, Scalar gap, const Vec2& velocity) {
+  if (plane.contact == ContactKind::unilateral && gap > 0) return ContactState::open;
+  const Scalar knee = plane.law == FrictionLaw::paper ? plane.epsilon : 2 * plane.epsilon;
+  return velocity.norm() < knee ? ContactState::stick : ContactState::slip;
+}
+
 /// Friction force on one contact point and its derivatives with respect to the sliding
 /// velocity and the body's in-plane axis g there: isotropic, f = −μ N Φ_ε(v) [N],
 /// ∂f/∂v = −μ N ∂Φ/∂v [N·s/m], ∂f/∂g = 0; else body_frame_friction().

@@ -743,12 +743,19 @@ Snapshot Simulation::snapshot() const {
     s.sliding_velocity.resize(nc, 2);
     s.friction_traction.resize(nc, 2);
     s.normal_force.resize(nc);
+    s.normal_pressure.resize(nc);
+    s.gap.resize(nc);
+    s.contact_state.resize(nc);
     for (std::size_t c = 0; c < nc; ++c) {
       const Vec2 vc = contact_velocity(v_, c);
+      const Index n = contact_->nodes()[c];
+      s.gap[c] = model_->mesh().nodes(n, 1) + s.displacement(n, 1);
+      s.contact_state[c] = static_cast<int>(contact_state(*plane_, s.gap[c], vc));
       s.sliding_velocity.row(c) = vc.transpose();
       const auto& eq = contact_equations_[c];
       for (int i = 0; i < 2; ++i) s.friction_traction(c, i) = eq[i] >= 0 ? friction_[eq[i]] / contact_->areas()[c] : 0.0;
       s.normal_force[c] = !accepted_normal_.empty() ? accepted_normal_[c] : last_normal_.empty() ? 0.0 : last_normal_[c];
+      s.normal_pressure[c] = s.normal_force[c] / contact_->areas()[c];
     }
   }
   return s;

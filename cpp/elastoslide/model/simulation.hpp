@@ -87,6 +87,9 @@ struct Snapshot {
   PlaneArray sliding_velocity;       ///< (v_X, v_Z) at each contact point [m/s]
   PlaneArray friction_traction;      ///< friction force / lumped area at each contact point [Pa]
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> normal_force;  ///< N_a at each contact point [N]
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> normal_pressure;  ///< N_a / A_a [Pa]
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> gap;  ///< Y + u_Y at each contact point (0 under bilateral contact) [m]
+  Eigen::Matrix<int, Eigen::Dynamic, 1> contact_state;  ///< ContactState (0 open, 1 stick, 2 slip) per point
   Energies energy;
 };
 
