@@ -41,6 +41,14 @@ NodeArray active_forces(const HexMesh& mesh, const ActiveMoment& active, const N
   return f;
 }
 
+// Every DOF of the tail section held.
+std::vector<NodeComponent> clamped_tail(const HexMesh& mesh) {
+  std::vector<NodeComponent> clamp;
+  for (Index n : mesh.node_set("tail"))
+    for (int i = 0; i < 3; ++i) clamp.push_back({n, i});
+  return clamp;
+}
+
 // A large deformation: bending into an arc in the XZ plane, a stretch, a shear, then a
 // rigid rotation about an oblique axis.
 NodeArray deformed(const HexMesh& mesh) {
@@ -126,9 +134,7 @@ TEST(ActiveMoment, UniformMomentRollsAClampedBeamIntoTheElastica) {
   // lies on the circle of the elastica, as under a follower head couple (the paper beam,
   // 40×2×2, ν = 0.48: 0.24 % of l at π/2 and 1.34 % at π for the couple).
   const HexMesh mesh = make_beam_mesh(l, b, h, 40, 2, 2);
-  std::vector<NodeComponent> clamp;
-  for (Index n : mesh.node_set("tail"))
-    for (int i = 0; i < 3; ++i) clamp.push_back({n, i});
+  const std::vector<NodeComponent> clamp = clamped_tail(mesh);
   const Scalar inertia = b * b * b * h / 12, m = 2 * M_PI * paper.young * inertia / l;
   ActiveMoment active(mesh, uniform(m));
   LoadState loads;
@@ -165,9 +171,7 @@ TEST(ActiveMoment, UniformMomentAboutXRollsTheBeamUp) {
   // the elastica circle in the YZ plane, curving up toward +Y (no gravity); the in-plane
   // axis Y and this one together make the same arc in the plane of their resultant.
   const HexMesh mesh = make_beam_mesh(l, b, h, 40, 2, 2);
-  std::vector<NodeComponent> clamp;
-  for (Index n : mesh.node_set("tail"))
-    for (int i = 0; i < 3; ++i) clamp.push_back({n, i});
+  const std::vector<NodeComponent> clamp = clamped_tail(mesh);
   const Scalar inertia = b * h * h * h / 12, m = 2 * M_PI * paper.young * inertia / l;
   const std::vector<Index> head = mesh.node_set("head");
   for (bool both : {false, true}) {

@@ -99,3 +99,57 @@ def test_a_block_on_unilateral_contact_rests_on_its_weight():
     weight = 1.7e3 * 0.02 * 0.02 * 0.01 * G
     np.testing.assert_allclose(res.normal_force.sum(axis=1), weight, rtol=1e-9)
     assert (res.normal_force > 0).all()
+
+
+def test_contact_outputs_of_a_strip_lifted_at_its_head(tmp_path):
+    # A strip lifted at its head (a = 2P/q = 43.8 mm): the points beyond the lift-off are
+    # open (gap > 0, no pressure), those before it stick (at rest); the outputs round-trip
+    # through HDF5 and VTK, and the contact-state map draws them.
+    import meshio
+
+    from elastoslide import plots
+    from elastoslide.results import CONTACT_STATES
+
+    strip = es.Beam(length=0.1, width=0.005, height=0.001, divisions=(20, 2, 1))
+    q = 1.7e3 * G * 0.005 * 0.001
+    lift = es.NodalForce("head", [0.0, q * 0.0219 / len(strip.node_set("head")), 0.0])
+    material = es.StVenantKirchhoff(young=1.7e8, poisson=0.48, density=1.7e3)
+    res = es.Simulation(strip, material, es.RoughPlane(contact="unilateral"), [lift], gravity=G).run(
+        t_end=2e-3, output_interval=1e-3, out=tmp_path / "run.h5")
+    z = strip.nodes[res.contact_nodes, 2]
+    state = res.contact_state[-1]
+    assert set(np.unique(state)) == {0, 1} and CONTACT_STATES[0] == "open"
+    assert (res.gap[-1][state == 0] > 0).all() and (res.normal_force[-1][state == 0] == 0).all()
+    # Within an element of the lift-off (two on the floor side: beside the touch-down node,
+    # which carries the touch-down reaction, a node may stand off by round-off).
+    assert z[state == 0].min() >= 0.1 - 0.0438 - 0.01 and z[state == 1].max() <= 0.1 - 0.0438 + 0.005
+    back = es.Results.load(tmp_path / "run.h5")
+    for name in ("normal_pressure", "gap", "contact_state"):
+        np.testing.assert_array_equal(getattr(back, name), getattr(res, name))
+    res.to_vtk(tmp_path / "vtk", strip, material)
+    points = meshio.read(tmp_path / "vtk" / "results_0002.vtu").point_data
+    np.testing.assert_array_equal(points["contact_state"][res.contact_nodes], state)
+    assert (np.delete(points["contact_state"], res.contact_nodes) == -1).all()
+    levels, sections = plots.section_contact_state(res)
+    assert sections.shape == (len(res.time), 21) and sections[-1, -1] == 0 and sections[-1, 0] == 1
+    plots.save_figure(plots.plot_contact_state(res), tmp_path / "contact_state.png")
+
+
+def test_snake_example_moves_headward_on_anisotropic_friction():
+    # examples/snake_anisotropic.toml on a coarse mesh (20×1×1) for two periods: the wave
+    # travels head to tail and the body moves head-ward (+Z), several times faster than on
+    # the isotropic floor (README, "Snake gaits": 0.023 vs 0.0011 body lengths a period
+    # on the 40×2×2 mesh).
+    from elastoslide.cli import PRESETS
+    from elastoslide.config import load_config
+
+    cfg = load_config(PRESETS / "snake_anisotropic.toml")
+    assert cfg.floor.body_frame and (cfg.floor.forward, cfg.floor.backward, cfg.floor.lateral) == (1.0, 1.5, 2.0)
+    body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(20, 1, 1))
+
+    def advance(floor):
+        res = es.Simulation(body, cfg.material, floor, cfg.loads, gravity=G).run(t_end=1.0, output_interval=0.05)
+        return res.com[-1, 2] - res.com[0, 2]
+
+    snake, isotropic = advance(cfg.floor), advance(es.RoughPlane(mu=1.0))
+    assert snake > 1e-3 * 0.1 and snake > 5 * abs(isotropic)
