@@ -324,3 +324,37 @@ TEST(UnilateralContact, SnapshotNamesTheOpenStuckAndSlidingPoints) {
   EXPECT_EQ(contact_state(plane, 0.0, Vec2(0, 2e-4)), ContactState::slip);
   EXPECT_EQ(contact_state(plane, 0.0, Vec2(5e-5, 0)), ContactState::stick);
 }
+
+TEST(UnilateralContact, NewtonConvergesQuadraticallyWithFrictionOnThePenalty) {
+  // A block sliding at 0.1 m/s on unilateral contact with body-frame friction (smooth law):
+  // friction depends on N(u_Y), whose coupling −∂f/∂u_Y = (f/N) k A is in the tangent; full
+  // Newton converges at order 2: log(r_{k+1}/r_k)/log(r_k/r_{k-1}) ≥ 1.8 at the last
+  // iteration above the round-off floor (10× the final residual; the first correction
+  // overshoots to 1e3 of the predictor's residual, then it contracts).
+  const HexMesh mesh = make_beam_mesh(0.02, 0.02, 0.01, 2, 2, 2);
+  DynamicLoads loads;
+  loads.gravity = g;
+  SimulationOptions options;
+  options.steps.adaptive = false;
+  options.steps.dt_max = 1e-3;
+  options.newton.reuse_factorization = false;
+  options.newton.residual_tolerance = 1e-12;
+  const RoughPlane floor(FrictionCoefficients{1.0, 1.5, 2.0}, 1e-4, NormalPressure::weight, FrictionLaw::smooth,
+                         AnisotropicForm::direction, ContactKind::unilateral, 0);
+  Simulation sim(mesh, StVenantKirchhoff(ElasticConstants(1.7e8, 0.3, 1.7e3)), ElementTechnology::stabilized,
+                 FloorSpec{floor}, loads, options);
+  NodeArray velocity = NodeArray::Zero(mesh.num_nodes(), 3);
+  velocity.col(0).setConstant(0.06);
+  velocity.col(2).setConstant(0.08);
+  sim.initialize(nullptr, &velocity);
+  sim.advance(2e-3);
+  const std::vector<Scalar>& r = sim.last_newton_report().residual_norms;
+  std::cout << "[unilateral Newton] residuals:";
+  for (Scalar x : r) std::cout << " " << x;
+  std::cout << "\n";
+  std::size_t last = 0;
+  for (std::size_t k = 2; k < r.size(); ++k)
+    if (r[k] > 10 * r.back()) last = k;
+  ASSERT_GE(last, 2u);
+  EXPECT_GE(std::log(r[last] / r[last - 1]) / std::log(r[last - 1] / r[last - 2]), 1.8);
+}
