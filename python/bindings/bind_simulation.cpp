@@ -1,4 +1,6 @@
 // Bindings of cpp/elastoslide/contact, time and model/simulation.
+#include <array>
+
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -49,19 +51,32 @@ void define_simulation(py::module_& m) {
   py::class_<RoughPlane>(m, "RoughPlane", "Rigid plane Y = 0 with regularized Coulomb friction.")
       .def(py::init([](Scalar mu, Scalar epsilon, const std::string& pressure, const std::string& law,
                        std::optional<Scalar> forward, std::optional<Scalar> backward, std::optional<Scalar> lateral,
-                       const std::string& form, const std::string& contact, Scalar contact_stiffness) {
+                       const std::string& form, const std::string& contact, Scalar contact_stiffness,
+                       const std::vector<std::array<Scalar, 7>>& patches) {
              // Body-frame coefficients not given take μ's value.
              const FrictionCoefficients coefficients{forward.value_or(mu), backward.value_or(mu), lateral.value_or(mu)};
-             if (!forward && !backward && !lateral && form == "direction" && contact == "bilateral" &&
-                 contact_stiffness == 0)
-               return RoughPlane(mu, epsilon, parse_normal_pressure(pressure), parse_friction_law(law));
-             return RoughPlane(coefficients, epsilon, parse_normal_pressure(pressure), parse_friction_law(law),
-                               parse_anisotropic_form(form), parse_contact_kind(contact), contact_stiffness);
+             RoughPlane plane = !forward && !backward && !lateral && form == "direction" && contact == "bilateral" &&
+                                        contact_stiffness == 0
+                                    ? RoughPlane(mu, epsilon, parse_normal_pressure(pressure), parse_friction_law(law))
+                                    : RoughPlane(coefficients, epsilon, parse_normal_pressure(pressure),
+                                                 parse_friction_law(law), parse_anisotropic_form(form),
+                                                 parse_contact_kind(contact), contact_stiffness);
+             for (const auto& p : patches) plane.add_patch({p[0], p[1], p[2], p[3], {p[4], p[5], p[6]}});
+             return plane;
            }),
            py::arg("mu") = 1.0, py::arg("epsilon") = 1e-4, py::arg("normal_pressure") = "weight",
            py::arg("law") = "paper", py::arg("forward") = py::none(), py::arg("backward") = py::none(),
            py::arg("lateral") = py::none(), py::arg("form") = "direction", py::arg("contact") = "bilateral",
-           py::arg("contact_stiffness") = 0.0)
+           py::arg("contact_stiffness") = 0.0, py::arg("patches") = std::vector<std::array<Scalar, 7>>{},
+           "patches: (x_min, x_max, z_min, z_max, forward, backward, lateral) each")
+      .def_property_readonly("patches",
+                             [](const RoughPlane& p) {
+                               std::vector<std::array<Scalar, 7>> out;
+                               for (const FrictionPatch& q : p.patches)
+                                 out.push_back({q.x_min, q.x_max, q.z_min, q.z_max, q.coefficients.forward,
+                                                q.coefficients.backward, q.coefficients.lateral});
+                               return out;
+                             })
       .def_property_readonly("contact", [](const RoughPlane& p) { return contact_kind_name(p.contact); })
       .def_readonly("contact_stiffness", &RoughPlane::contact_stiffness)
       .def_property_readonly("law", [](const RoughPlane& p) { return friction_law_name(p.law); })

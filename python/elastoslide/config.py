@@ -7,7 +7,8 @@ Layout (see ``examples/*.toml``)::
     [body]      length, width, height, divisions = [nz, nx, ny]
     [material]  model = "st_venant_kirchhoff" | "neo_hookean", young, poisson, density
     [floor]     mu, epsilon, normal_pressure, law, forward, backward, lateral, form, contact,
-                contact_stiffness  # omit the table for a floating body
+                contact_stiffness, patches ([[floor.patches]]: x, z, mu or forward, backward,
+                lateral)  # omit the table for a floating body
     [run]       t_end, tolerance, dt, adaptive, output_interval, integrator, rho_infinity, alpha,
                 gravity, element
     [output]    snapshot_times, magnify, vtk, gif
@@ -61,7 +62,7 @@ SCHEMA = {
     "floor": {"mu": (NUMBER, 1.0), "epsilon": (NUMBER, 1e-4), "normal_pressure": (TEXT, "weight"),
               "law": (TEXT, "paper"), "forward": (NUMBER, None), "backward": (NUMBER, None),
               "lateral": (NUMBER, None), "form": (TEXT, "direction"), "contact": (TEXT, "bilateral"),
-              "contact_stiffness": (NUMBER, 0.0)},
+              "contact_stiffness": (NUMBER, 0.0), "patches": ("a list of tables", [])},
     "run": {"t_end": (NUMBER, REQUIRED), "tolerance": (NUMBER, DEFAULTS.tolerance), "dt": (NUMBER, None),
             "adaptive": (FLAG, DEFAULTS.adaptive), "output_interval": (NUMBER, None),
             "integrator": (TEXT, DEFAULTS.integrator), "rho_infinity": (NUMBER, DEFAULTS.rho_infinity),

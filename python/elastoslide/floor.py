@@ -57,6 +57,13 @@ class RoughPlane:
         (the default): 100 E / h, h = √(area) of the smallest bottom face, for which the
         penetration is a hundredth of one element layer's compression.
 
+    patches : list of dict, optional
+        Rectangles of the plane with their own coefficients (obstacle fields): each
+        ``{"x": (x_min, x_max), "z": (z_min, z_max), "mu": μ}`` or with ``forward``,
+        ``backward``, ``lateral`` (each defaulting to the patch's ``mu``) [m]; a contact
+        point in a patch (by its current position, X ∈ [x_min, x_max), Z ∈ [z_min, z_max))
+        takes its coefficients, elsewhere the plane's. Patches may not overlap.
+
     Body-frame friction, and friction on unilateral contact, make the step matrix
     non-symmetric: the run then solves it with UMFPACK's LU (``linear_solver="auto"``;
     ``"cholmod"`` is refused).
@@ -64,12 +71,14 @@ class RoughPlane:
 
     def __init__(self, mu: float = 1.0, epsilon: float = 1e-4, normal_pressure: str = "weight", law: str = "paper",
                  *, forward: float | None = None, backward: float | None = None, lateral: float | None = None,
-                 form: str = "direction", contact: str = "bilateral", contact_stiffness: float = 0.0):
+                 form: str = "direction", contact: str = "bilateral", contact_stiffness: float = 0.0,
+                 patches=()):
         optional = {k: None if v is None else real(v, k)
                     for k, v in (("forward", forward), ("backward", backward), ("lateral", lateral))}
         self._plane = _core.RoughPlane(real(mu, "mu"), real(epsilon, "epsilon"), word(normal_pressure, "normal_pressure"),
                                        word(law, "law"), form=word(form, "form"), contact=word(contact, "contact"),
-                                       contact_stiffness=real(contact_stiffness, "contact_stiffness"), **optional)
+                                       contact_stiffness=real(contact_stiffness, "contact_stiffness"),
+                                       patches=[_patch(p, k) for k, p in enumerate(patches)], **optional)
 
     @property
     def mu(self) -> float | None:
@@ -91,6 +100,11 @@ class RoughPlane:
     @property
     def form(self) -> str:
         return self._plane.form
+
+    @property
+    def patches(self) -> list[dict]:
+        return [{"x": (p[0], p[1]), "z": (p[2], p[3]), "forward": p[4], "backward": p[5], "lateral": p[6]}
+                for p in self._plane.patches]
 
     @property
     def contact(self) -> str:
@@ -124,3 +138,27 @@ class RoughPlane:
                    if self.contact == "unilateral" else "")
         return (f"RoughPlane({friction}, epsilon={self.epsilon}, normal_pressure={self.normal_pressure!r}, "
                 f"law={self.law!r}{contact})")
+
+
+PATCH_KEYS = ("x", "z", "mu", "forward", "backward", "lateral")
+
+
+def _patch(patch, k: int) -> tuple:
+    """A patch dict as the core's (x_min, x_max, z_min, z_max, forward, backward, lateral)."""
+    where = f"friction patch {k}"
+    if not isinstance(patch, dict):
+        raise ValueError(f"{where} must be a dict with x, z and mu (or forward, backward, lateral), got {patch!r}")
+    unknown = sorted(set(patch) - set(PATCH_KEYS))
+    if unknown:
+        raise ValueError(f"{where}: unknown key {unknown[0]!r} (known: {', '.join(PATCH_KEYS)})")
+    ranges = []
+    for axis in ("x", "z"):
+        value = patch.get(axis)
+        if not (isinstance(value, (list, tuple)) and len(value) == 2):
+            raise ValueError(f"{where}: {axis} must be a pair ({axis}_min, {axis}_max) [m], got {value!r}")
+        ranges += [real(value[0], f"{where}.{axis}"), real(value[1], f"{where}.{axis}")]
+    mu = patch.get("mu")
+    coefficients = [patch.get(name, mu) for name in ("forward", "backward", "lateral")]
+    if any(c is None for c in coefficients):
+        raise ValueError(f"{where} needs mu, or all of forward, backward and lateral")
+    return tuple(ranges) + tuple(real(c, f"{where}.{n}") for c, n in zip(coefficients, ("forward", "backward", "lateral")))

@@ -75,6 +75,8 @@ def _floor(floor) -> dict:
     out = {"mu": floor.mu, "epsilon": floor.epsilon, "normal_pressure": floor.normal_pressure, "law": floor.law}
     if floor.body_frame:
         out.update(forward=floor.forward, backward=floor.backward, lateral=floor.lateral, form=floor.form)
+    if floor.patches:
+        out.update(patches=floor.patches)
     if floor.contact == "unilateral":
         out.update(contact=floor.contact, contact_stiffness=floor.contact_stiffness)
     return out

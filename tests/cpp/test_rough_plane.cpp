@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "elastoslide/contact/rough_plane.hpp"
+#include "elastoslide/error.hpp"
 #include "elastoslide/mesh/box_mesh.hpp"
 
 using namespace elastoslide;
@@ -57,5 +58,28 @@ TEST(ContactZone, AxisFollowsABentCentreline) {
     // Interior points: a central difference (error (Δφ)²/6 ~ 1e-3); the end points one-sided.
     const Scalar tolerance = (mesh.nodes(n, 2) > 1e-9 && mesh.nodes(n, 2) < 0.1 - 1e-9) ? 1e-3 : 3e-2;
     EXPECT_LE((t - Vec2(std::sin(phi), std::cos(phi))).norm(), tolerance) << "node " << n;
+  }
+}
+
+TEST(FrictionPatches, CoefficientsByPlaceAndNamedErrors) {
+  RoughPlane plane(1.0, 1e-4, NormalPressure::weight);
+  plane.add_patch({0.0, 0.1, 0.0, 0.05, {0.3, 0.3, 0.3}});
+  plane.add_patch({0.1, 0.2, 0.0, 0.05, {1.0, 1.5, 2.0}});  // shares an edge: no overlap
+  EXPECT_EQ(plane.coefficients_at(0.05, 0.01).lateral, 0.3);
+  EXPECT_EQ(plane.coefficients_at(0.1, 0.01).lateral, 2.0);  // half-open: the second patch
+  EXPECT_EQ(plane.coefficients_at(-0.01, 0.01).lateral, 1.0);
+  EXPECT_TRUE(plane.body_frame());  // an anisotropic patch
+  // Friction in a patch is the patch's.
+  const ContactPointFriction f = friction_at(plane, 2.0, Vec2(0, 1), Vec2(0, 1), Vec2(0.05, 0.01));
+  EXPECT_NEAR(f.force[1], -0.3 * 2.0, 1e-15);
+  EXPECT_THROW(plane.add_patch({0.15, 0.3, 0.01, 0.02, {1, 1, 1}}), InputError);  // overlaps patch 1
+  EXPECT_THROW(plane.add_patch({0.3, 0.3, 0.0, 0.1, {1, 1, 1}}), InputError);     // empty
+  EXPECT_THROW(plane.add_patch({0.3, 0.4, 0.0, NAN, {1, 1, 1}}), InputError);
+  try {
+    plane.add_patch({0.3, 0.4, 0.0, 0.1, {1, -1, 1}});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("friction patch 2: the backward friction coefficient"), std::string::npos)
+        << e.what();
   }
 }

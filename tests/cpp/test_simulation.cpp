@@ -442,6 +442,28 @@ TEST(BodyFrameFriction, BarDeceleratesAtTheAxisCoefficient) {
   }
 }
 
+TEST(FrictionPatches, BarOnAPatchStopsAtItsCoefficient) {
+  // The stiff bar launched head-ward at 0.1 m/s on a patch of μ = 0.4 (the plane: 1 : 1.5 : 2
+  // elsewhere) that holds its whole path: it stops after v0/(0.4 g) (1 %).
+  const HexMesh mesh = make_beam_mesh(0.04, 0.01, 0.01, 4, 1, 1);
+  DynamicLoads loads;
+  loads.gravity = g;
+  SimulationOptions options;
+  options.steps.dt_max = 1e-4;
+  RoughPlane plane(snake, 1e-4, NormalPressure::weight, FrictionLaw::paper, AnisotropicForm::direction);
+  plane.add_patch({-0.1, 0.1, -0.1, 0.2, {0.4, 0.4, 0.4}});
+  Simulation sim(mesh, StVenantKirchhoff(stiff), ElementTechnology::stabilized, FloorSpec{plane}, loads, options);
+  NodeArray velocity = NodeArray::Zero(mesh.num_nodes(), 3);
+  velocity.col(2).setConstant(0.1);
+  sim.initialize(nullptr, &velocity);
+  std::vector<Vec2> history{Vec2(0, 0.1)};
+  for (int k = 1; k * 1e-4 <= 0.03; ++k) {
+    sim.advance(k * 1e-4);
+    history.emplace_back(sim.snapshot().com_velocity[0], sim.snapshot().com_velocity[2]);
+  }
+  EXPECT_NEAR(stop_time(history, Vec2(0, 1)), 0.1 / (0.4 * g), 0.01 * 0.1 / (0.4 * g));
+}
+
 TEST(BodyFrameFriction, BarLaunchedObliquelyTurnsAsTheLawPredicts) {
   // Launched at 45° to its axis (head-ward), the direction form decelerates it by
   // −g (μ_lat v_X, μ_f v_Z)/|v|, so v_X/v_X0 = (v_Z/v_Z0)^(μ_lat/μ_f): the velocity turns

@@ -153,3 +153,32 @@ def test_snake_example_moves_headward_on_anisotropic_friction():
 
     snake, isotropic = advance(cfg.floor), advance(es.RoughPlane(mu=1.0))
     assert snake > 1e-3 * 0.1 and snake > 5 * abs(isotropic)
+
+
+def test_friction_patches_api_config_and_errors():
+    floor = es.RoughPlane(mu=1.0, patches=[{"x": (-0.1, 0.1), "z": (0.0, 0.2), "mu": 0.4},
+                                           {"x": (-0.1, 0.1), "z": (0.2, 0.3), "lateral": 2.0, "mu": 1.0}])
+    assert floor.patches[0] == {"x": (-0.1, 0.1), "z": (0.0, 0.2), "forward": 0.4, "backward": 0.4, "lateral": 0.4}
+    assert floor.body_frame  # the second patch is anisotropic
+    for patches, message in [([{"x": (0, 1), "z": (0, 1), "mu": 1}, {"x": (0.5, 2), "z": (0.5, 2), "mu": 1}],
+                              "friction patch 1: overlaps friction patch 0"),
+                             ([{"x": (0, 1), "z": (0, 1), "mu": NAN}], "friction patch 0: the forward friction"),
+                             ([{"x": (0, 1), "z": (0, 1)}], "friction patch 0 needs mu"),
+                             ([{"x": (0, 1), "z": (1, 0), "mu": 1}], "x_min < x_max and z_min < z_max"),
+                             ([{"x": 1, "z": (0, 1), "mu": 1}], "x must be a pair"),
+                             ([{"x": (0, 1), "z": (0, 1), "mu": 1, "friction": 2}], "unknown key 'friction'")]:
+        with pytest.raises(ValueError, match=message):
+            es.RoughPlane(patches=patches)
+    cfg = parse_config(config({"patches": [{"x": [-0.1, 0.1], "z": [0.0, 0.2], "mu": 0.4}]}))
+    assert cfg.floor.patches[0]["lateral"] == 0.4
+    with pytest.raises(ConfigError, match="floor: friction patch 0: overlaps|floor: friction patch 1: overlaps"):
+        parse_config(config({"patches": [{"x": [0, 1], "z": [0, 1], "mu": 1}, {"x": [0, 1], "z": [0, 1], "mu": 1}]}))
+
+
+def test_a_stiff_bar_on_a_patch_stops_at_its_coefficient():
+    bar = es.Beam(length=0.04, width=0.01, height=0.01, divisions=(4, 1, 1))
+    floor = es.RoughPlane(mu=1.0, patches=[{"x": (-0.1, 0.1), "z": (-0.1, 0.2), "mu": 0.4}])
+    res = es.Simulation(bar, STIFF, floor, gravity=G).run(t_end=0.03, dt=1e-4, output_interval=1e-4,
+                                                         initial_velocity=(0.0, 0.0, 0.1))
+    stop = res.time[np.argmax(res.com_velocity[:, 2] < 1e-4)]
+    assert stop == pytest.approx(0.1 / (0.4 * G), rel=0.01, abs=1e-4)

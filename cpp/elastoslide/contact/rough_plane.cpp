@@ -53,6 +53,31 @@ RoughPlane::RoughPlane(FrictionCoefficients coefficients_, Scalar epsilon_, Norm
           "the friction regularization epsilon must be a finite positive speed [m/s], got " + std::to_string(epsilon));
 }
 
+bool RoughPlane::body_frame() const {
+  if (form == AnisotropicForm::per_axis || !coefficients.isotropic()) return true;
+  for (const FrictionPatch& p : patches)
+    if (!p.coefficients.isotropic()) return true;
+  return false;
+}
+
+void RoughPlane::add_patch(const FrictionPatch& p) {
+  const std::string where = "friction patch " + std::to_string(patches.size()) + ": ";
+  require(std::isfinite(p.x_min) && std::isfinite(p.x_max) && std::isfinite(p.z_min) && std::isfinite(p.z_max) &&
+              p.x_min < p.x_max && p.z_min < p.z_max,
+          where + "the rectangle must be finite with x_min < x_max and z_min < z_max");
+  try {
+    p.coefficients.validate();
+  } catch (const InputError& e) {
+    throw InputError(where + e.what());
+  }
+  for (std::size_t k = 0; k < patches.size(); ++k) {
+    const FrictionPatch& q = patches[k];
+    require(p.x_max <= q.x_min || q.x_max <= p.x_min || p.z_max <= q.z_min || q.z_max <= p.z_min,
+            where + "overlaps friction patch " + std::to_string(k));
+  }
+  patches.push_back(p);
+}
+
 ContactZone::ContactZone(const HexMesh& mesh, const std::vector<Face>& faces) {
   require(!faces.empty(), "the contact zone has no faces");
   std::map<Index, Scalar> area;

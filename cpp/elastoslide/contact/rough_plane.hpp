@@ -39,6 +39,14 @@ enum class ContactKind { bilateral, unilateral };
 ContactKind parse_contact_kind(const std::string& name);
 const char* contact_kind_name(ContactKind kind);
 
+/// A rectangle of the plane, X ∈ [x_min, x_max), Z ∈ [z_min, z_max) [m], with its own
+/// friction coefficients (obstacle fields, "friction diffraction").
+struct FrictionPatch {
+  Scalar x_min, x_max, z_min, z_max;
+  FrictionCoefficients coefficients;
+  bool contains(Scalar x, Scalar z) const { return x >= x_min && x < x_max && z >= z_min && z < z_max; }
+};
+
 /// Floor parameters: friction coefficients [-] (one μ for the isotropic plane),
 /// regularization speed ε [m/s], the regularized law (regularized_coulomb.hpp) and the
 /// body-frame form (anisotropic_friction.hpp).
@@ -53,15 +61,26 @@ struct RoughPlane {
   /// 0: 100 E / h, E the body's Young's modulus, h = √A of its smallest contact face
   /// (penalty_contact.hpp).
   Scalar contact_stiffness = 0;
+  /// Regions with their own coefficients (`coefficients` elsewhere); they may not overlap.
+  std::vector<FrictionPatch> patches;
   /// The isotropic plane of the paper: μ in every direction, bilateral contact.
   RoughPlane(Scalar mu, Scalar epsilon_, NormalPressure pressure, FrictionLaw law_ = FrictionLaw::paper);
   /// InputError for unilateral contact with normal pressure "reaction" (the bilateral
   /// constraint's): unilateral contact computes its own.
   RoughPlane(FrictionCoefficients coefficients_, Scalar epsilon_, NormalPressure pressure, FrictionLaw law_,
              AnisotropicForm form_, ContactKind contact_ = ContactKind::bilateral, Scalar contact_stiffness_ = 0);
-  /// True if the friction depends on the body's axis (unequal coefficients, or the
-  /// per-axis form): its tangent is then non-symmetric.
-  bool body_frame() const { return form == AnisotropicForm::per_axis || !coefficients.isotropic(); }
+  /// True if the friction depends on the body's axis (unequal coefficients anywhere, or
+  /// the per-axis form): its tangent is then non-symmetric.
+  bool body_frame() const;
+  /// The coefficients at (X, Z) on the plane: those of the patch there, else the default.
+  const FrictionCoefficients& coefficients_at(Scalar x, Scalar z) const {
+    for (const FrictionPatch& p : patches)
+      if (p.contains(x, z)) return p.coefficients;
+    return coefficients;
+  }
+  /// Adds a patch; InputError for an empty or non-finite rectangle, a bad coefficient, or
+  /// an overlap with a patch already there.
+  void add_patch(const FrictionPatch& patch);
 };
 
 /// The contact points of a body on the plane: nodes of a face set, lumped areas.
@@ -110,15 +129,18 @@ struct ContactPointFriction {
   Mat2 axis_stiffness;  ///< −∂f/∂g (zero when isotropic)
 };
 
-/// `axis` (X, Z) is used only when plane.body_frame().
+/// `axis` (X, Z) is used only when plane.body_frame(); `position` (X, Z) [m], the point's
+/// place on the plane, picks the coefficients (its patch's, or the default). The
+/// coefficients are piecewise constant: no tangent term from the position.
 inline ContactPointFriction friction_at(const RoughPlane& plane, Scalar normal_force, const Vec2& velocity,
-                                        const Vec2& axis = Vec2(0, 1)) {
+                                        const Vec2& axis = Vec2(0, 1), const Vec2& position = Vec2(0, 0)) {
+  const FrictionCoefficients& mu = plane.coefficients_at(position[0], position[1]);
   if (plane.body_frame()) {
-    const BodyFrameFriction f = body_frame_friction(plane.law, plane.form, plane.coefficients, normal_force,
-                                                    plane.epsilon, velocity, axis);
+    const BodyFrameFriction f =
+        body_frame_friction(plane.law, plane.form, mu, normal_force, plane.epsilon, velocity, axis);
     return {f.force, f.damping, f.axis_stiffness};
   }
-  const Scalar scale = plane.coefficients.lateral * std::max(normal_force, Scalar(0));
+  const Scalar scale = mu.lateral * std::max(normal_force, Scalar(0));
   const RegularizedDirection phi = regularized_direction(plane.law, velocity, plane.epsilon);
   return {-scale * phi.value, scale * phi.derivative, Mat2::Zero()};
 }

@@ -270,9 +270,10 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
   last_damping_.resize(contact_->nodes().size());
   const bool body_frame = plane_->body_frame();
   for (std::size_t c = 0; c < contact_->nodes().size(); ++c) {
-    const ContactPointFriction fr = body_frame
-                                        ? friction_at(*plane_, normal[c], contact_velocity(v, c), contact_axis(u_full_, c))
-                                        : friction_at(*plane_, normal[c], contact_velocity(v, c));
+    const Index node = contact_->nodes()[c];
+    const Vec2 place(model_->mesh().nodes(node, 0) + u_full_(node, 0), model_->mesh().nodes(node, 2) + u_full_(node, 2));
+    const ContactPointFriction fr =
+        friction_at(*plane_, normal[c], contact_velocity(v, c), body_frame ? contact_axis(u_full_, c) : Vec2(0, 1), place);
     last_damping_[c] = fr.damping;
     const auto& eq = contact_equations_[c];
     for (int i = 0; i < 2; ++i) {
