@@ -6,7 +6,9 @@ Layout (see ``examples/*.toml``)::
     title = "..."                 # optional
     [body]      length, width, height, divisions = [nz, nx, ny]
     [material]  model = "st_venant_kirchhoff" | "neo_hookean", young, poisson, density
-    [floor]     mu, epsilon, normal_pressure, law  # omit the table for a floating body
+    [floor]     mu, epsilon, normal_pressure, law, forward, backward, lateral, form, contact,
+                contact_stiffness, patches ([[floor.patches]]: x, z, mu or forward, backward,
+                lateral)  # omit the table for a floating body
     [run]       t_end, tolerance, dt, adaptive, output_interval, integrator, rho_infinity, alpha,
                 gravity, element
     [output]    snapshot_times, magnify, vtk, gif
@@ -58,7 +60,9 @@ SCHEMA = {
     "material": {"model": (TEXT, "st_venant_kirchhoff"), "young": (NUMBER, REQUIRED),
                  "poisson": (NUMBER, REQUIRED), "density": (NUMBER, REQUIRED)},
     "floor": {"mu": (NUMBER, 1.0), "epsilon": (NUMBER, 1e-4), "normal_pressure": (TEXT, "weight"),
-              "law": (TEXT, "paper")},
+              "law": (TEXT, "paper"), "forward": (NUMBER, None), "backward": (NUMBER, None),
+              "lateral": (NUMBER, None), "form": (TEXT, "direction"), "contact": (TEXT, "bilateral"),
+              "contact_stiffness": (NUMBER, 0.0), "patches": ("a list of tables", [])},
     "run": {"t_end": (NUMBER, REQUIRED), "tolerance": (NUMBER, DEFAULTS.tolerance), "dt": (NUMBER, None),
             "adaptive": (FLAG, DEFAULTS.adaptive), "output_interval": (NUMBER, None),
             "integrator": (TEXT, DEFAULTS.integrator), "rho_infinity": (NUMBER, DEFAULTS.rho_infinity),
@@ -71,7 +75,7 @@ LOADS = {
     "section_torque": {"z": (NUMBER, REQUIRED), "moment": (ANY, REQUIRED), "follower": (FLAG, True)},
     "nodal_force": {"nodes": (TEXT, REQUIRED), "force": ("a list of three numbers", REQUIRED),
                     "factor": (ANY, 1.0)},
-    "active_moment": {"moment": (ANY, REQUIRED)},
+    "active_moment": {"moment": (ANY, REQUIRED), "axis": (TEXT, "Y")},
 }
 PROGRAMS = {
     "constant": {"value": (NUMBER, REQUIRED)},
@@ -251,7 +255,7 @@ def make_load(entry, where: str):
         load = guarded(lambda: NodalForce(p["nodes"], p["force"], make_program(p["factor"], f"{where}.factor")),
                        where)
     else:
-        load = guarded(lambda: ActiveMoment(make_field(p["moment"], f"{where}.moment")), where)
+        load = guarded(lambda: ActiveMoment(make_field(p["moment"], f"{where}.moment"), p["axis"]), where)
     return load, label
 
 

@@ -58,12 +58,28 @@ def _load(load, mesh) -> dict:
         return {"type": "nodal_force", "nodes": _digest(np.asarray(load._node_ids(mesh), dtype=np.int64)),
                 "force": load.force.tolist(), "factor": _program(load.program, load.source)}
     if isinstance(load, ActiveMoment):
+        # The axis only when out of the plane: an in-plane moment's text is that of the
+        # releases before the axis.
+        axis = {} if load.axis == "Y" else {"axis": load.axis}
         if isinstance(load.field, _core.CallableField):
-            return {"type": "active_moment", "moment": _program(None, load.moment)}
+            return {"type": "active_moment", "moment": _program(None, load.moment), **axis}
         stations = load._active(mesh).stations
         values = np.array([load.field(stations, float(t)) for t in SAMPLE_TIMES[::16]])
-        return {"type": "active_moment", "moment": "field " + _digest(values)}
+        return {"type": "active_moment", "moment": "field " + _digest(values), **axis}
     raise ValueError(f"not a load: {load!r}")
+
+
+def _floor(floor) -> dict:
+    """The floor's parameters; the body-frame and unilateral ones only when used (the
+    paper's floor's text is that of the releases before them)."""
+    out = {"mu": floor.mu, "epsilon": floor.epsilon, "normal_pressure": floor.normal_pressure, "law": floor.law}
+    if floor.body_frame:
+        out.update(forward=floor.forward, backward=floor.backward, lateral=floor.lateral, form=floor.form)
+    if floor.patches:
+        out.update(patches=floor.patches)
+    if floor.contact == "unilateral":
+        out.update(contact=floor.contact, contact_stiffness=floor.contact_stiffness)
+    return out
 
 
 def specification(simulation) -> dict:
@@ -80,8 +96,7 @@ def specification(simulation) -> dict:
         "material": {"law": type(material).__name__, "young": material.young, "poisson": material.poisson,
                      "density": material.density},
         "loads": {"gravity": simulation.gravity, "loads": [_load(load, mesh) for load in simulation.loads]},
-        "floor": None if floor is None else {"mu": floor.mu, "epsilon": floor.epsilon,
-                                             "normal_pressure": floor.normal_pressure, "law": floor.law},
+        "floor": None if floor is None else _floor(floor),
         "integrator": {"integrator": simulation.integrator,
                        "alpha": simulation.alpha if simulation.integrator == "hht" else None,
                        "rho_infinity": simulation.rho_infinity if simulation.integrator == "bossak" else None},

@@ -7,7 +7,9 @@
 #include <cmath>
 
 #include "elastoslide/contact/friction_iterate.hpp"
+#include "elastoslide/contact/penalty_contact.hpp"
 #include "elastoslide/error.hpp"
+#include "elastoslide/mesh/face_quadrature.hpp"
 #include "elastoslide/model/static_solver.hpp"
 #include "elastoslide/time/local_error.hpp"
 
@@ -18,7 +20,7 @@ namespace {
 std::vector<NodeComponent> dynamic_constraints(const HexMesh& mesh, const std::optional<FloorSpec>& floor,
                                                const std::vector<NodeComponent>& clamped) {
   std::vector<NodeComponent> held = clamped;
-  if (floor)
+  if (floor && floor->plane.contact == ContactKind::bilateral)
     for (Index n : nodes_of_faces(mesh, mesh.face_set(floor->face_set))) held.push_back({n, 1});
   return held;
 }
@@ -39,6 +41,51 @@ std::vector<NodeComponent> preload_pins(const HexMesh& mesh, const std::vector<I
   }
   return {{first, 0}, {first, 2}, {last, 0}};
 }
+
+// Static equilibrium on unilateral contact, r = f_int − f_ext − N e_Y on the contact points,
+// on a model whose constraints hold the in-plane rigid motion only. Solved by a primal-dual
+// active set iteration: Newton with the closed set fixed (each closed point a spring
+// k A (−g), whatever its sign), then the set updated to the points with g ≤ 0, until it
+// stays (a semi-smooth Newton on the penalty itself wanders where points flip, as the
+// penalty's forces dwarf the body's).
+struct UnilateralStatics {
+  const Model& model;
+  const LoadState& loads;
+  const std::vector<Index>& nodes;       // contact nodes
+  const std::vector<Scalar>& stiffness;  // k A_a per contact point [N/m]
+  std::vector<Index> equation, slot;     // Y equation of each point and its diagonal slot
+  std::vector<char> closed;
+
+  UnilateralStatics(const Model& m, const LoadState& l, const std::vector<Index>& n, const std::vector<Scalar>& k)
+      : model(m), loads(l), nodes(n), stiffness(k), closed(n.size(), 1) {
+    for (Index node : nodes) {
+      equation.push_back(model.dofs().equation(node, 1));
+      slot.push_back(equation.back() >= 0 ? model.assembler().find_slot(equation.back(), equation.back()) : -1);
+    }
+  }
+  Scalar gap(const NodeArray& u, std::size_t c) const { return model.mesh().nodes(nodes[c], 1) + u(nodes[c], 1); }
+  bool evaluate(const VecX& x, VecX& r, SparseMatrix* k) {
+    const NodeArray u = model.displacement_from_free(x, loads);
+    if (!model.evaluate(u, loads, r, k).admissible()) return false;
+    for (std::size_t c = 0; c < nodes.size(); ++c) {
+      if (equation[c] < 0 || !closed[c]) continue;
+      r[equation[c]] += stiffness[c] * gap(u, c);
+      if (k) k->valuePtr()[slot[c]] += stiffness[c];
+    }
+    return true;
+  }
+  /// Closes the points with g ≤ 0 and opens the others at x; true if the set changed.
+  bool update(const VecX& x) {
+    const NodeArray u = model.displacement_from_free(x, loads);
+    bool changed = false;
+    for (std::size_t c = 0; c < nodes.size(); ++c) {
+      const char now = gap(u, c) <= 0;
+      changed |= now != closed[c];
+      closed[c] = now;
+    }
+    return changed;
+  }
+};
 
 using Clock = std::chrono::steady_clock;
 
@@ -75,7 +122,14 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
   mass_entries_ = mass_;
   mass_entries_.prune(Scalar(0));
   tangent_ = model_->assembler().pattern();
-  solver_ = make_linear_solver(options_.linear_solver);
+  // Body-frame friction (anisotropic_friction.hpp) and friction under a normal force that
+  // depends on the displacement (unilateral contact) make the step matrix non-symmetric.
+  const char* unsymmetric = !plane_                                       ? nullptr
+                            : plane_->body_frame()                        ? "body-frame (anisotropic) friction has a non-symmetric tangent"
+                            : plane_->contact == ContactKind::unilateral ? "friction on unilateral contact has a non-symmetric tangent"
+                                                                          : nullptr;
+  solver_ = make_linear_solver(unsymmetric ? unsymmetric_solver_kind(options_.linear_solver, unsymmetric)
+                                           : options_.linear_solver);
   solver_->analyze(tangent_);
 
   if (contact_) {
@@ -88,13 +142,55 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
       for (int i = 0; i < 2; ++i)
         for (int j = 0; j < 2; ++j) slots[2 * i + j] = model_->assembler().find_slot(eq[i], eq[j]);
       contact_slots_.push_back(slots);
+      // Slots coupling the point's friction to the nodes of its axis stencil.
+      std::vector<std::array<Index, 4>>& axis = axis_slots_.emplace_back();
+      for (const ContactZone::AxisTerm& term : contact_->axis_stencil(c)) {
+        std::array<Index, 4> s{};
+        for (int i = 0; i < 2; ++i)
+          for (int j = 0; j < 2; ++j) {
+            const Index col = dofs.equation(term.node, 2 * j);
+            s[2 * i + j] = eq[i] >= 0 && col >= 0 ? model_->assembler().find_slot(eq[i], col) : -1;
+          }
+        axis.push_back(s);
+      }
       weight_normal_.push_back(model_->total_mass() * loads_.gravity * contact_->areas()[c] / contact_->area());
     }
     reaction_normal_ = weight_normal_;
+    if (plane_->contact == ContactKind::unilateral) set_up_unilateral_contact(floor->face_set);
   }
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::set_up_unilateral_contact(const std::string& face_set) {
+  // The default penalty: 100 E / h, h = √(area) of the smallest contact face (penalty_contact.hpp).
+  Scalar smallest = INFINITY;
+  for (const Face& f : model_->mesh().face_set(face_set)) {
+    Scalar area = 0;
+    integrate_face(model_->mesh(), f, [&](const auto&, const auto&, const Vec3&, Scalar da) { area += da; });
+    smallest = std::min(smallest, area);
+  }
+  const Scalar k = plane_->contact_stiffness > 0 ? plane_->contact_stiffness
+                                                  : 100 * constants_of(model_->material()).young / std::sqrt(smallest);
+  const DofMap& dofs = model_->dofs();
+  const std::size_t nc = contact_->nodes().size();
+  for (std::size_t c = 0; c < nc; ++c) {
+    const Index eq_y = dofs.equation(contact_->nodes()[c], 1);
+    const auto& eq = contact_equations_[c];
+    const auto slot = [&](Index row) { return row >= 0 && eq_y >= 0 ? model_->assembler().find_slot(row, eq_y) : -1; };
+    normal_equations_.push_back(eq_y);
+    normal_slots_.push_back({slot(eq_y), slot(eq[0]), slot(eq[1])});
+    normal_stiffness_.push_back(k * contact_->areas()[c]);
+  }
+  unilateral_normal_.assign(nc, 0);
+  normal_slope_.assign(nc, 0);
+  accepted_normal_.assign(nc, 0);
+}
+
+Scalar Simulation::unilateral_normal(const NodeArray& u, std::size_t c) const {
+  const Index n = contact_->nodes()[c];
+  return penalty_normal(model_->mesh().nodes(n, 1) + u(n, 1), normal_stiffness_[c]).force;
+}
 
 LoadState Simulation::loads_at(Scalar t) const {
   LoadState s;
@@ -123,6 +219,19 @@ Vec2 Simulation::contact_velocity(const VecX& v, std::size_t c) const {
   return Vec2(eq[0] >= 0 ? v[eq[0]] : 0.0, eq[1] >= 0 ? v[eq[1]] : 0.0);
 }
 
+Vec2 Simulation::contact_position(const NodeArray& u, std::size_t c) const {
+  const Index n = contact_->nodes()[c];
+  return Vec2(model_->mesh().nodes(n, 0) + u(n, 0), model_->mesh().nodes(n, 2) + u(n, 2));
+}
+
+Vec2 Simulation::contact_axis(const NodeArray& u, std::size_t c) const {
+  Vec2 g = Vec2::Zero();
+  for (const ContactZone::AxisTerm& term : contact_->axis_stencil(c))
+    g += term.weight * Vec2(model_->mesh().nodes(term.node, 0) + u(term.node, 0),
+                            model_->mesh().nodes(term.node, 2) + u(term.node, 2));
+  return g;
+}
+
 // Force imbalance G = f_int − f_ext − f_C at (u, v) into `residual` and, if `tangent`,
 // its derivative tangent_scale (K + velocity_scale C) into the tangent (the caller adds
 // the mass part). `friction_force`, if given, receives f_C. Returns false if an element
@@ -146,13 +255,29 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
   if (friction_force) friction_force->setZero(u.size());
   if (!contact_) return true;
 
+  // Unilateral: the penalty force of the iterate, with its stiffness in the tangent.
+  const bool unilateral = plane_->contact == ContactKind::unilateral;
+  if (unilateral)
+    for (std::size_t c = 0; c < contact_->nodes().size(); ++c) {
+      const Index n = contact_->nodes()[c];
+      const NormalContact nc = penalty_normal(model_->mesh().nodes(n, 1) + u_full_(n, 1), normal_stiffness_[c]);
+      unilateral_normal_[c] = nc.force;
+      normal_slope_[c] = nc.stiffness;
+      if (normal_equations_[c] < 0) continue;
+      residual[normal_equations_[c]] -= nc.force;
+      if (tangent) tangent->valuePtr()[normal_slots_[c][0]] += tangent_scale * nc.stiffness;
+    }
   // "reaction": the constraint's reaction at the last accepted state (lagged one step, so
   // Newton's tangent stays consistent and the normal force cannot feed back within a step).
-  const std::vector<Scalar>& normal =
-      plane_->normal_pressure == NormalPressure::weight ? weight_normal_ : reaction_normal_;
+  const std::vector<Scalar>& normal = unilateral ? unilateral_normal_
+                                      : plane_->normal_pressure == NormalPressure::weight ? weight_normal_
+                                                                                          : reaction_normal_;
   last_normal_ = normal;
   last_damping_.resize(contact_->nodes().size());
+  const bool body_frame = plane_->body_frame();
   for (std::size_t c = 0; c < contact_->nodes().size(); ++c) {
+    const Index node = contact_->nodes()[c];
+    const Vec2 place = contact_position(u_full_, c);
     const Vec2 vc = contact_velocity(v, c);
     ContactPointFriction fr;
     if (iterating_) {
@@ -167,13 +292,14 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
           if (eq[i] >= 0) k += tangent->valuePtr()[contact_slots_[c][3 * i]], ++n;
         contact_stiffness_[c] = n ? k / n : 0;  // includes tangent_scale
       }
-      const Scalar r = (0.1 * contact_stiffness_[c] + drag_mass_scale_ * model_->nodal_masses()[contact_->nodes()[c]]) /
+      const Scalar r = (0.1 * contact_stiffness_[c] + drag_mass_scale_ * model_->nodal_masses()[node]) /
                        (tangent_scale * velocity_scale);
-      const FrictionIterate it = drags_.evaluate(c, plane_->mu * std::max(normal[c], Scalar(0)), plane_->epsilon, r, vc,
-                                                 iterate_fraction_);
-      fr = {-it.drag, it.damping};
+      const Scalar mu = plane_->coefficients_at(place[0], place[1]).lateral;
+      const FrictionIterate it =
+          drags_.evaluate(c, mu * std::max(normal[c], Scalar(0)), plane_->epsilon, r, vc, iterate_fraction_);
+      fr = {-it.drag, it.damping, Mat2::Zero()};
     } else {
-      fr = friction_at(*plane_, normal[c], vc);
+      fr = friction_at(*plane_, normal[c], vc, body_frame ? contact_axis(u_full_, c) : Vec2(0, 1), place);
     }
     last_damping_[c] = fr.damping;
     const auto& eq = contact_equations_[c];
@@ -185,6 +311,18 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
       for (int j = 0; j < 2; ++j)
         if (eq[j] >= 0) tangent->valuePtr()[contact_slots_[c][2 * i + j]] += tangent_scale * velocity_scale * fr.damping(i, j);
     }
+    // Unilateral: friction ∝ N(u_Y), so −∂f/∂u_Y = (f/N) k A on a closed point.
+    if (tangent && unilateral && normal[c] > 0)
+      for (int i = 0; i < 2; ++i)
+        if (normal_slots_[c][1 + i] >= 0)
+          tangent->valuePtr()[normal_slots_[c][1 + i]] += tangent_scale * fr.force[i] * normal_slope_[c] / normal[c];
+    if (!tangent || !body_frame) continue;
+    // The axis turns with the body: −∂f/∂x_b = (−∂f/∂g) weight_b on the (X, Z) DOFs of b.
+    const auto& stencil = contact_->axis_stencil(c);
+    for (std::size_t k = 0; k < stencil.size(); ++k)
+      for (int ij = 0; ij < 4; ++ij)
+        if (axis_slots_[c][k][ij] >= 0)
+          tangent->valuePtr()[axis_slots_[c][k][ij]] += tangent_scale * stencil[k].weight * fr.axis_stiffness(ij / 2, ij % 2);
   }
   return true;
 }
@@ -217,7 +355,10 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
     require(displacement->rows() == n, "the initial displacement must have one row per node");
     u0 = *displacement;
   } else if (contact_ && loads_.gravity > 0) {
-    std::vector<NodeComponent> pinned = dynamic_constraints(model_->mesh(), FloorSpec{*plane_}, loads_.clamped);
+    // The preload holds the face on the plane; unilateral contact then settles on its penalty.
+    FloorSpec held{*plane_};
+    held.plane.contact = ContactKind::bilateral;
+    std::vector<NodeComponent> pinned = dynamic_constraints(model_->mesh(), held, loads_.clamped);
     const auto pins = preload_pins(model_->mesh(), contact_->nodes());
     pinned.insert(pinned.end(), pins.begin(), pins.end());
     const Model preload(model_->mesh(), model_->material(), model_->technology(), pinned, model_->couples(),
@@ -228,6 +369,29 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
     const StaticResult r = solve_static(preload, loads_at(0), statics);
     if (!r.completed) throw SolverError("the static preload under the weight failed: " + r.failure, 0.0);
     u0 = r.displacements.back();
+    if (plane_->contact == ContactKind::unilateral) {
+      std::vector<NodeComponent> in_plane = loads_.clamped;
+      in_plane.insert(in_plane.end(), pins.begin(), pins.end());
+      const Model statics(model_->mesh(), model_->material(), model_->technology(), in_plane, model_->couples(),
+                          model_->nodal_loads(), model_->active_moments());
+      const LoadState loads = loads_at(0);
+      UnilateralStatics system(statics, loads, contact_->nodes(), normal_stiffness_);
+      VecX x = statics.free_from_displacement(u0);
+      SparseMatrix tangent = statics.assembler().pattern();
+      const auto solver = make_linear_solver(options_.linear_solver);
+      solver->analyze(tangent);
+      const Scalar reference = std::max(statics.external_forces(u0, loads).norm(), Scalar(1e-300));
+      bool changed = true;
+      for (int round = 0; round < 50 && changed; ++round) {
+        const NewtonReport report = newton_solve(system, x, tangent, *solver, reference, NewtonOptions{});
+        if (!report.converged)
+          throw SolverError("the static preload on the unilateral contact failed: " + report.failure, 0.0);
+        changed = system.update(x);
+      }
+      if (changed) throw SolverError("the static preload on the unilateral contact cycles: its contact set still "
+                                     "changes after 50 rounds", 0.0);
+      u0 = statics.displacement_from_free(x, loads);
+    }
   }
   const NodeArray v0 = velocity ? *velocity : NodeArray::Zero(n, 3);
   require(v0.rows() == n, "the initial velocity must have one row per node");
@@ -243,6 +407,7 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   const LoadState loads = loads_at(0);
   if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the initial displacement inverts an element (det F <= 0)");
+  accepted_normal_ = unilateral_normal_;
   factor_mass_and_set_acceleration();
   if (contact_ && plane_->normal_pressure == NormalPressure::reaction) {
     // Start from the weight shares (the reaction at rest), then settle the reaction of
@@ -352,7 +517,10 @@ struct Simulation::NewmarkSystem {
 };
 
 void Simulation::start_friction_iterates(const VecX& friction, Scalar mass_scale) {
-  iterating_ = options_.friction_iterates && contact_ && plane_->law == FrictionLaw::paper;
+  // The isotropic paper law on bilateral contact: body-frame friction depends on the axis
+  // and unilateral contact's on the normal force too, which the iterates do not carry.
+  iterating_ = options_.friction_iterates && contact_ && plane_->law == FrictionLaw::paper && !plane_->body_frame() &&
+               plane_->contact == ContactKind::bilateral;
   iterate_fraction_ = 0;
   if (!iterating_) return;
   drag_mass_scale_ = mass_scale;
@@ -394,7 +562,9 @@ bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
     // The step-end state carries the law's own friction at its velocity (within Newton's
     // tolerance of the iterates'), as a state restored from a checkpoint does.
     for (std::size_t c = 0; c < contact_equations_.size(); ++c) {
-      const ContactPointFriction fr = friction_at(*plane_, last_normal_[c], contact_velocity(vel_, c));
+      // u_full_: Newton's last evaluation, at x_.
+      const ContactPointFriction fr =
+          friction_at(*plane_, last_normal_[c], contact_velocity(vel_, c), Vec2(0, 1), contact_position(u_full_, c));
       const auto& eq = contact_equations_[c];
       for (int i = 0; i < 2; ++i) {
         if (eq[i] < 0) continue;
@@ -482,6 +652,15 @@ void Simulation::accept(const LoadState& loads) {
     external += (f_ext_.data()[global[k]] + f_ext.data()[global[k]]) * du;
     friction_work += (friction_[k] + friction[k]) * du;
     active -= (f_active_.data()[global[k]] + f_active_step_.data()[global[k]]) * du;
+  }
+  if (!normal_equations_.empty()) {
+    // Unilateral contact: the floor's normal force is an external force of the body.
+    for (std::size_t c = 0; c < normal_equations_.size(); ++c) {
+      const Index eq = normal_equations_[c];
+      const Scalar end = unilateral_normal(u_full_, c);
+      if (eq >= 0) external += (accepted_normal_[c] + end) * (u[eq] - u_[eq]);
+      accepted_normal_[c] = end;
+    }
   }
   energy_.external_work += 0.5 * external;
   energy_.active_work += 0.5 * active;
@@ -643,6 +822,7 @@ void Simulation::restore(const SimulationState& s) {
   }
   if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the checkpoint's displacement inverts an element");
+  accepted_normal_ = unilateral_normal_;
   if (reaction) update_reaction_normal(u_, a_, loads);  // for the next step, as accept() does
   f_ext_ = model_->external_forces(model_->displacement_from_free(u_, loads), loads);
   f_active_ = model_->active_forces(model_->displacement_from_free(u_, loads), loads);
@@ -672,12 +852,19 @@ Snapshot Simulation::snapshot() const {
     s.sliding_velocity.resize(nc, 2);
     s.friction_traction.resize(nc, 2);
     s.normal_force.resize(nc);
+    s.normal_pressure.resize(nc);
+    s.gap.resize(nc);
+    s.contact_state.resize(nc);
     for (std::size_t c = 0; c < nc; ++c) {
       const Vec2 vc = contact_velocity(v_, c);
+      const Index n = contact_->nodes()[c];
+      s.gap[c] = model_->mesh().nodes(n, 1) + s.displacement(n, 1);
+      s.contact_state[c] = static_cast<int>(contact_state(*plane_, s.gap[c], vc));
       s.sliding_velocity.row(c) = vc.transpose();
       const auto& eq = contact_equations_[c];
       for (int i = 0; i < 2; ++i) s.friction_traction(c, i) = eq[i] >= 0 ? friction_[eq[i]] / contact_->areas()[c] : 0.0;
-      s.normal_force[c] = last_normal_.empty() ? 0.0 : last_normal_[c];
+      s.normal_force[c] = !accepted_normal_.empty() ? accepted_normal_[c] : last_normal_.empty() ? 0.0 : last_normal_[c];
+      s.normal_pressure[c] = s.normal_force[c] / contact_->areas()[c];
     }
   }
   return s;

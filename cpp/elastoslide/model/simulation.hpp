@@ -93,6 +93,9 @@ struct Snapshot {
   PlaneArray sliding_velocity;       ///< (v_X, v_Z) at each contact point [m/s]
   PlaneArray friction_traction;      ///< friction force / lumped area at each contact point [Pa]
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> normal_force;  ///< N_a at each contact point [N]
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> normal_pressure;  ///< N_a / A_a [Pa]
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> gap;  ///< Y + u_Y at each contact point (0 under bilateral contact) [m]
+  Eigen::Matrix<int, Eigen::Dynamic, 1> contact_state;  ///< ContactState (0 open, 1 stick, 2 slip) per point
   Energies energy;
 };
 
@@ -154,6 +157,8 @@ public:
   /// The step the controller would take next [s].
   Scalar step_size() const { return controller_.next(); }
   const std::vector<StepRecord>& steps() const { return steps_; }
+  /// Newton's report of the last step attempted (accepted or not).
+  const NewtonReport& last_newton_report() const { return report_; }
   /// Wall time and counts of assembly, factorization and solve over all advance() calls.
   const RunTimings& timings() const { return timings_; }
   const Model& model() const { return *model_; }
@@ -215,6 +220,14 @@ private:
   /// Newton's friction iterates for a step from the friction forces f_C (the mass part
   /// of the step matrix is mass_scale · M): on with friction_iterates and the paper law.
   void start_friction_iterates(const VecX& friction, Scalar mass_scale);
+  /// Contact point c's place (X, Z) on the plane for the full displacement u [m].
+  Vec2 contact_position(const NodeArray& u, std::size_t c) const;
+  /// F e_Z's (X, Z) components at contact point c for the full displacement u.
+  Vec2 contact_axis(const NodeArray& u, std::size_t c) const;
+  /// Unilateral contact: the penalty's equations, slots and stiffnesses (penalty_contact.hpp).
+  void set_up_unilateral_contact(const std::string& face_set);
+  /// N of contact point c at the full displacement u, unilateral contact [N].
+  Scalar unilateral_normal(const NodeArray& u, std::size_t c) const;
 
   std::unique_ptr<Model> model_;
   /// The body's rotation about Y, by which a reused factor is turned with a spinning body
@@ -228,8 +241,15 @@ private:
   std::unique_ptr<LinearSolver> solver_;
   std::vector<std::array<Index, 2>> contact_equations_;  // free equations of (X, Z) per contact point
   std::vector<std::array<Index, 4>> contact_slots_;      // tangent slots of the 2×2 blocks
+  std::vector<std::vector<std::array<Index, 4>>> axis_slots_;  // per point, per axis-stencil node: its 2×2 slots
   std::vector<Scalar> weight_normal_;                    // N_a in "weight" mode
   std::vector<Scalar> reaction_normal_;                  // N_a in "reaction" mode, from the last accepted state
+  // Unilateral contact (empty otherwise): per point the Y equation, the slots (Y,Y), (X,Y),
+  // (Z,Y), the penalty k A_a [N/m]; N_a and ∂N_a/∂(−u_Y) at the last evaluation; N_a at the
+  // accepted state.
+  std::vector<Index> normal_equations_;
+  std::vector<std::array<Index, 3>> normal_slots_;
+  std::vector<Scalar> normal_stiffness_, unilateral_normal_, normal_slope_, accepted_normal_;
 
   StepController controller_;
   Scalar size_ = 0;  // the body's largest extent [m]: the error tolerance's length

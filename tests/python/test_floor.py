@@ -1,0 +1,184 @@
+"""The floor's Python API (floor.py): the isotropic plane as before, body-frame
+(anisotropic) friction by coefficient, its config keys, named errors, and a stiff bar
+that decelerates at the coefficient of the axis it slides along."""
+
+import math
+
+import numpy as np
+import pytest
+
+import elastoslide as es
+from elastoslide.config import ConfigError, parse_config
+
+G = 9.81
+NAN = float("nan")
+STIFF = es.StVenantKirchhoff(young=1.7e10, poisson=0.48, density=1.7e3)
+
+
+def test_the_isotropic_plane_is_unchanged():
+    floor = es.RoughPlane(mu=0.8)
+    assert floor.mu == 0.8 and not floor.body_frame
+    assert (floor.forward, floor.backward, floor.lateral, floor.form) == (0.8, 0.8, 0.8, "direction")
+    assert repr(floor) == "RoughPlane(mu=0.8, epsilon=0.0001, normal_pressure='weight', law='paper')"
+
+
+def test_body_frame_coefficients_default_to_mu():
+    floor = es.RoughPlane(mu=1.0, backward=1.5, lateral=2.0)
+    assert floor.body_frame and floor.mu is None
+    assert (floor.forward, floor.backward, floor.lateral) == (1.0, 1.5, 2.0)
+    assert "forward=1.0, backward=1.5, lateral=2.0, form='direction'" in repr(floor)
+    # Equal coefficients in the direction form are the isotropic plane; the per-axis form never is.
+    assert not es.RoughPlane(forward=0.7, backward=0.7, lateral=0.7, mu=0.7).body_frame
+    assert es.RoughPlane(form="per_axis").body_frame
+
+
+@pytest.mark.parametrize("key, value, message", [
+    ("forward", -0.1, "forward friction coefficient must be finite and >= 0"),
+    ("backward", NAN, "backward friction coefficient must be finite and >= 0"),
+    ("lateral", float("inf"), "lateral friction coefficient must be finite and >= 0"),
+    ("lateral", "2", "lateral must be a number"),
+    ("form", "rod", "unknown anisotropic friction form 'rod'"),
+])
+def test_bad_coefficients_are_named(key, value, message):
+    with pytest.raises(ValueError, match=message):
+        es.RoughPlane(**{key: value})
+
+
+def config(floor: dict) -> dict:
+    return {"body": {"length": 0.04, "width": 0.01, "height": 0.01, "divisions": [4, 1, 1]},
+            "material": {"young": 1.7e10, "poisson": 0.48, "density": 1.7e3},
+            "floor": floor, "run": {"t_end": 0.01}}
+
+
+def test_config_floor_keys():
+    floor = parse_config(config({"forward": 1.0, "backward": 1.5, "lateral": 2.0, "form": "per_axis"})).floor
+    assert (floor.forward, floor.backward, floor.lateral, floor.form) == (1.0, 1.5, 2.0, "per_axis")
+    with pytest.raises(ConfigError, match="floor: the backward friction coefficient must be finite and >= 0"):
+        parse_config(config({"backward": -1.0}))
+    with pytest.raises(ConfigError, match="floor: unknown key 'side'"):
+        parse_config(config({"side": 2.0}))
+
+
+def test_cholmod_is_refused_for_a_non_symmetric_tangent():
+    bar = es.Beam(length=0.04, width=0.01, height=0.01, divisions=(4, 1, 1))
+    with pytest.raises(ValueError, match="'cholmod' needs a symmetric matrix, but body-frame"):
+        es.Simulation(bar, STIFF, es.RoughPlane(lateral=2.0), gravity=G).run(t_end=1e-3, linear_solver="cholmod")
+
+
+@pytest.mark.parametrize("velocity, mu", [((0.0, 0.0, 0.1), 1.0), ((0.0, 0.0, -0.1), 1.5), ((0.1, 0.0, 0.0), 2.0)])
+def test_a_stiff_bar_stops_after_v0_over_mu_g(velocity, mu):
+    # Head-ward, tail-ward, across: the forward, backward, lateral coefficient (1 %).
+    bar = es.Beam(length=0.04, width=0.01, height=0.01, divisions=(4, 1, 1))
+    floor = es.RoughPlane(forward=1.0, backward=1.5, lateral=2.0)
+    v0 = 0.1
+    res = es.Simulation(bar, STIFF, floor, gravity=G).run(t_end=1.2 * v0 / (mu * G), dt=1e-4, output_interval=1e-4,
+                                                         initial_velocity=velocity)
+    speed = np.abs(res.com_velocity[:, 0] + res.com_velocity[:, 2])
+    stop = res.time[np.argmax(speed < 1e-3 * v0)]
+    assert stop == pytest.approx(v0 / (mu * G), rel=0.01, abs=1e-4)
+
+
+def test_unilateral_contact_api_and_errors():
+    floor = es.RoughPlane(contact="unilateral", contact_stiffness=1e12)
+    assert (floor.contact, floor.contact_stiffness, floor.mu) == ("unilateral", 1e12, 1.0)
+    assert repr(floor).endswith("contact='unilateral', contact_stiffness=1000000000000.0)")
+    assert es.RoughPlane().contact == "bilateral"
+    with pytest.raises(ValueError, match="unknown contact 'sticky'"):
+        es.RoughPlane(contact="sticky")
+    with pytest.raises(ValueError, match="contact stiffness must be finite and >= 0"):
+        es.RoughPlane(contact="unilateral", contact_stiffness=NAN)
+    with pytest.raises(ValueError, match="unilateral contact computes the normal pressure itself"):
+        es.RoughPlane(contact="unilateral", normal_pressure="reaction")
+    assert parse_config(config({"contact": "unilateral"})).floor.contact == "unilateral"
+
+
+def test_a_block_on_unilateral_contact_rests_on_its_weight():
+    # At rest the normal forces carry the weight (1e-9) and every bottom node is closed.
+    block = es.Beam(length=0.02, width=0.02, height=0.01, divisions=(4, 4, 2))
+    res = es.Simulation(block, STIFF, es.RoughPlane(contact="unilateral"), gravity=G).run(t_end=0.01)
+    weight = 1.7e3 * 0.02 * 0.02 * 0.01 * G
+    np.testing.assert_allclose(res.normal_force.sum(axis=1), weight, rtol=1e-9)
+    assert (res.normal_force > 0).all()
+
+
+def test_contact_outputs_of_a_strip_lifted_at_its_head(tmp_path):
+    # A strip lifted at its head (a = 2P/q = 43.8 mm): the points beyond the lift-off are
+    # open (gap > 0, no pressure), those before it stick (at rest); the outputs round-trip
+    # through HDF5 and VTK, and the contact-state map draws them.
+    import meshio
+
+    from elastoslide import plots
+    from elastoslide.results import CONTACT_STATES
+
+    strip = es.Beam(length=0.1, width=0.005, height=0.001, divisions=(20, 2, 1))
+    q = 1.7e3 * G * 0.005 * 0.001
+    lift = es.NodalForce("head", [0.0, q * 0.0219 / len(strip.node_set("head")), 0.0])
+    material = es.StVenantKirchhoff(young=1.7e8, poisson=0.48, density=1.7e3)
+    res = es.Simulation(strip, material, es.RoughPlane(contact="unilateral"), [lift], gravity=G).run(
+        t_end=2e-3, output_interval=1e-3, out=tmp_path / "run.h5")
+    z = strip.nodes[res.contact_nodes, 2]
+    state = res.contact_state[-1]
+    assert set(np.unique(state)) == {0, 1} and CONTACT_STATES[0] == "open"
+    assert (res.gap[-1][state == 0] > 0).all() and (res.normal_force[-1][state == 0] == 0).all()
+    # Within an element of the lift-off (two on the floor side: beside the touch-down node,
+    # which carries the touch-down reaction, a node may stand off by round-off).
+    assert z[state == 0].min() >= 0.1 - 0.0438 - 0.01 and z[state == 1].max() <= 0.1 - 0.0438 + 0.005
+    back = es.Results.load(tmp_path / "run.h5")
+    for name in ("normal_pressure", "gap", "contact_state"):
+        np.testing.assert_array_equal(getattr(back, name), getattr(res, name))
+    res.to_vtk(tmp_path / "vtk", strip, material)
+    points = meshio.read(tmp_path / "vtk" / "results_0002.vtu").point_data
+    np.testing.assert_array_equal(points["contact_state"][res.contact_nodes], state)
+    assert (np.delete(points["contact_state"], res.contact_nodes) == -1).all()
+    levels, sections = plots.section_contact_state(res)
+    assert sections.shape == (len(res.time), 21) and sections[-1, -1] == 0 and sections[-1, 0] == 1
+    plots.save_figure(plots.plot_contact_state(res), tmp_path / "contact_state.png")
+
+
+def test_snake_example_moves_headward_on_anisotropic_friction():
+    # examples/snake_anisotropic.toml on a coarse mesh (20×1×1) for two periods: the wave
+    # travels head to tail and the body moves head-ward (+Z), several times faster than on
+    # the isotropic floor (README, "Snake gaits": 0.023 vs 0.0011 body lengths a period
+    # on the 40×2×2 mesh).
+    from elastoslide.cli import PRESETS
+    from elastoslide.config import load_config
+
+    cfg = load_config(PRESETS / "snake_anisotropic.toml")
+    assert cfg.floor.body_frame and (cfg.floor.forward, cfg.floor.backward, cfg.floor.lateral) == (1.0, 1.5, 2.0)
+    body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(20, 1, 1))
+
+    def advance(floor):
+        res = es.Simulation(body, cfg.material, floor, cfg.loads, gravity=G).run(t_end=1.0, output_interval=0.05)
+        return res.com[-1, 2] - res.com[0, 2]
+
+    snake, isotropic = advance(cfg.floor), advance(es.RoughPlane(mu=1.0))
+    assert snake > 1e-3 * 0.1 and snake > 5 * abs(isotropic)
+
+
+def test_friction_patches_api_config_and_errors():
+    floor = es.RoughPlane(mu=1.0, patches=[{"x": (-0.1, 0.1), "z": (0.0, 0.2), "mu": 0.4},
+                                           {"x": (-0.1, 0.1), "z": (0.2, 0.3), "lateral": 2.0, "mu": 1.0}])
+    assert floor.patches[0] == {"x": (-0.1, 0.1), "z": (0.0, 0.2), "forward": 0.4, "backward": 0.4, "lateral": 0.4}
+    assert floor.body_frame  # the second patch is anisotropic
+    for patches, message in [([{"x": (0, 1), "z": (0, 1), "mu": 1}, {"x": (0.5, 2), "z": (0.5, 2), "mu": 1}],
+                              "friction patch 1: overlaps friction patch 0"),
+                             ([{"x": (0, 1), "z": (0, 1), "mu": NAN}], "friction patch 0: the forward friction"),
+                             ([{"x": (0, 1), "z": (0, 1)}], "friction patch 0 needs mu"),
+                             ([{"x": (0, 1), "z": (1, 0), "mu": 1}], "x_min < x_max and z_min < z_max"),
+                             ([{"x": 1, "z": (0, 1), "mu": 1}], "x must be a pair"),
+                             ([{"x": (0, 1), "z": (0, 1), "mu": 1, "friction": 2}], "unknown key 'friction'")]:
+        with pytest.raises(ValueError, match=message):
+            es.RoughPlane(patches=patches)
+    cfg = parse_config(config({"patches": [{"x": [-0.1, 0.1], "z": [0.0, 0.2], "mu": 0.4}]}))
+    assert cfg.floor.patches[0]["lateral"] == 0.4
+    with pytest.raises(ConfigError, match="floor: friction patch 0: overlaps|floor: friction patch 1: overlaps"):
+        parse_config(config({"patches": [{"x": [0, 1], "z": [0, 1], "mu": 1}, {"x": [0, 1], "z": [0, 1], "mu": 1}]}))
+
+
+def test_a_stiff_bar_on_a_patch_stops_at_its_coefficient():
+    bar = es.Beam(length=0.04, width=0.01, height=0.01, divisions=(4, 1, 1))
+    floor = es.RoughPlane(mu=1.0, patches=[{"x": (-0.1, 0.1), "z": (-0.1, 0.2), "mu": 0.4}])
+    res = es.Simulation(bar, STIFF, floor, gravity=G).run(t_end=0.03, dt=1e-4, output_interval=1e-4,
+                                                         initial_velocity=(0.0, 0.0, 0.1))
+    stop = res.time[np.argmax(res.com_velocity[:, 2] < 1e-4)]
+    assert stop == pytest.approx(0.1 / (0.4 * G), rel=0.01, abs=1e-4)
