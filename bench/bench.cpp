@@ -803,7 +803,7 @@ WorkloadRun run_workload(const workloads::Workload& w, const SimulationOptions& 
   WorkloadRun out;
   reset_peak_rss();
   Simulation sim(w.mesh, w.material, ElementTechnology::stabilized,
-                 FloorSpec{RoughPlane(1.0, 1e-4, NormalPressure::weight)}, w.loads, options);
+                 FloorSpec{w.floor}, w.loads, options);
   const auto start = Clock::now();
   sim.initialize(nullptr, nullptr);
   auto sample = [&] {

@@ -27,7 +27,8 @@ struct Workload {
   Material material;
   DynamicLoads loads;
   double t_end;
-  std::vector<std::pair<std::string, double>> parameters;  // reported (W3, W4: the preset's values)
+  std::vector<std::pair<std::string, double>> parameters;  // reported (W3, W4, W7: the preset's values)
+  RoughPlane floor{1.0, 1e-4, NormalPressure::weight};     // the paper's plane, but W7's
 };
 
 inline Program sine(double amplitude, double period) { return std::make_shared<Sine>(amplitude, period, 0.0); }
@@ -45,15 +46,16 @@ inline DynamicLoads end_couples(const HexMesh& mesh, Program tail, Program head)
   return loads;
 }
 
-/// A travelling muscle wave of amplitude A [N m], period 0.5 s, wavelength 0.1 m, ramped in over 0.25 s.
-inline DynamicLoads muscle_wave(const HexMesh& mesh, double amplitude) {
+/// A travelling muscle wave of amplitude A [N m], period 0.5 s, wavelength λ [m] (> 0: tail to
+/// head), ramped in over 0.25 s.
+inline DynamicLoads muscle_wave(const HexMesh& mesh, double amplitude, double wavelength = 0.1) {
   DynamicLoads loads;
   loads.gravity = g;
-  loads.active_moments.emplace_back(mesh, std::make_shared<TravellingWave>(amplitude, 0.5, 0.1, 0.0, ramp(0.25)));
+  loads.active_moments.emplace_back(mesh, std::make_shared<TravellingWave>(amplitude, 0.5, wavelength, 0.0, ramp(0.25)));
   return loads;
 }
 
-/// W1 ... W6 by name; `quick`: a 10 x 1 x 1 mesh (W6: 20 x 2 x 2) for 0.02 s, to check the report.
+/// W1 ... W7 by name; `quick`: a 10 x 1 x 1 mesh (W6: 20 x 2 x 2) for 0.02 s, to check the report.
 inline Workload make(const std::string& name, bool quick) {
   const bool fine = name == "W6";
   const HexMesh mesh = quick ? make_beam_mesh(length, width, height, fine ? 20 : 10, fine ? 2 : 1, fine ? 2 : 1)
@@ -92,6 +94,16 @@ inline Workload make(const std::string& name, bool quick) {
     w.loads = muscle_wave(mesh, amplitude);
     w.t_end = 1.0;
     w.parameters = {{"young", young}, {"amplitude", amplitude}};
+  } else if (name == "W7") {
+    const FrictionCoefficients snake{1.0, 1.5, 2.0};
+    w.what = "anisotropic snake preset: Neo-Hookean E = 1.7e6, muscle wave 2e-3 N m from head to tail, "
+             "friction forward : backward : lateral = 1 : 1.5 : 2";
+    w.material = NeoHookean(ElasticConstants(1.7e6, 0.48, rho));
+    w.loads = muscle_wave(mesh, 2e-3, -0.1);
+    w.floor = RoughPlane(snake, 1e-4, NormalPressure::weight, FrictionLaw::paper, AnisotropicForm::direction);
+    w.t_end = 2.0;
+    w.parameters = {{"young", 1.7e6}, {"amplitude", 2e-3},      {"period", 0.5},  {"wavelength", -0.1},
+                    {"forward", 1.0}, {"backward", 1.5},        {"lateral", 2.0}, {"t_end_preset", 2.0}};
   } else {
     throw std::invalid_argument("unknown workload " + name);
   }
@@ -99,6 +111,6 @@ inline Workload make(const std::string& name, bool quick) {
   return w;
 }
 
-inline const std::vector<std::string> names{"W1", "W2", "W3", "W4", "W5", "W6"};
+inline const std::vector<std::string> names{"W1", "W2", "W3", "W4", "W5", "W6", "W7"};
 
 }  // namespace workloads

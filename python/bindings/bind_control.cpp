@@ -62,7 +62,7 @@ void define_control(py::module_& m) {
                        const std::vector<std::pair<Index, int>>& clamped,
                        const std::vector<std::pair<Index, SharedBasis>>& couple_controls,
                        const std::vector<std::pair<Index, std::shared_ptr<TimeProgram>>>& wave_controls,
-                       const std::vector<std::tuple<std::string, Scalar, Vec3>>& objective, Scalar t_end,
+                       const std::vector<std::tuple<std::string, Scalar, Vec3, Scalar>>& objective, Scalar t_end,
                        const RunOptions& options) {
              DynamicLoads loads = make_dynamic_loads(std::move(couples), couple_programs, nodal_loads, nodal_programs,
                                                      std::move(active_moments), gravity, clamped);
@@ -71,8 +71,8 @@ void define_control(py::module_& m) {
              std::vector<WaveControl> wc;
              for (const auto& [k, envelope] : wave_controls) wc.push_back({k, TravellingWaveControl(envelope)});
              std::vector<ObjectiveTerm> terms;
-             for (const auto& [kind, weight, v] : objective)
-               terms.push_back({parse_objective_kind(kind), weight, Vec2(v[0], v[2])});
+             for (const auto& [kind, weight, v, window] : objective)
+               terms.push_back({parse_objective_kind(kind), weight, Vec2(v[0], v[2]), window});
              return std::make_unique<ControlProblem>(mesh, to_material(material), parse_element_technology(element),
                                                      make_floor(plane, "bottom"), std::move(loads),
                                                      ControlledLoads(std::move(cc), std::move(wc)),

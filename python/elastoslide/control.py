@@ -23,8 +23,9 @@ stay fixed) plus a ``[control]`` table::
     phase = { initial = 0.0, bounds = [0.0, 0.0] }   # equal bounds hold a parameter fixed
     [[control.objective]]            # J = Σ weight · term, minimized
     term = "com_displacement"        # | "distance_to_target" | "heading" | "effort"
-    weight = -1.0
+    weight = -1.0                    #   | "mean_speed" | "friction_dissipation"
     direction = [1.0, 0.0]           # (X, Z); distance_to_target takes target = [X, Z] [m]
+                                     # mean_speed: direction and window = [s] before t_end
 
 On B-spline and piecewise-linear bases a bound on the coefficients bounds the torque itself
 (the program lies in the convex hull of its coefficients); on a Fourier basis it does not.
@@ -56,8 +57,8 @@ WAVE_PARAMETERS = ("amplitude", "period", "wavelength", "phase")
 WAVE = {"label": (TEXT, None), "envelope": ("a value", 1.0), **{k: ("a table", REQUIRED) for k in WAVE_PARAMETERS}}
 PARAMETER = {"initial": (NUMBER, REQUIRED), "bounds": ("a list of two numbers", REQUIRED)}
 OBJECTIVE = {"term": (TEXT, REQUIRED), "weight": (NUMBER, 1.0), "direction": ("a list of two numbers", None),
-             "target": ("a list of two numbers", None)}
-TERMS = ("com_displacement", "distance_to_target", "heading", "effort")
+             "target": ("a list of two numbers", None), "window": (NUMBER, None)}
+TERMS = ("com_displacement", "distance_to_target", "heading", "effort", "mean_speed", "friction_dissipation")
 
 
 class Problem:
@@ -231,7 +232,7 @@ class Problem:
         return _core.ControlProblem(
             **arguments, couple_controls=[(fixed_couples + k, t["basis"]) for k, t in enumerate(self._torques)],
             wave_controls=[(fixed_active + k, w["envelope"]) for k, w in enumerate(self._waves)],
-            objective=[(name, weight, (v[0], 0.0, v[1])) for name, weight, v in self.objective],
+            objective=[(name, weight, (v[0], 0.0, v[1]), window) for name, weight, v, window in self.objective],
             t_end=self.t_end, options=options)
 
 
@@ -318,15 +319,20 @@ def _wave(entry: dict, where: str, problem: Problem, initial: list, lower: list,
             "slice": slice(offset, offset + len(WAVE_PARAMETERS))}
 
 
-def _term(entry: dict, where: str) -> tuple[str, float, tuple[float, float]]:
+def _term(entry: dict, where: str) -> tuple[str, float, tuple[float, float], float]:
     p = checked(entry, OBJECTIVE, where)
     name = p["term"]
     if name not in TERMS:
         raise ConfigError(f"{where}.term must be one of {', '.join(TERMS)}, got {name!r}")
-    vector = (0.0, 0.0)
-    if name == "com_displacement":
+    vector, window = (0.0, 0.0), 0.0
+    if name == "mean_speed":
+        if p["window"] is None or not p["window"] > 0:
+            raise ConfigError(f"{where}: term 'mean_speed' needs window > 0 [s] (the averaging time before t_end), "
+                              f"got {p['window']!r}")
+        window = float(p["window"])
+    if name in ("com_displacement", "mean_speed"):
         if p["direction"] is None:
-            raise ConfigError(f"{where}: term 'com_displacement' needs direction = [X, Z]")
+            raise ConfigError(f"{where}: term {name!r} needs direction = [X, Z]")
         vector = _pair(p["direction"], f"{where}.direction")
         if vector == (0.0, 0.0):
             raise ConfigError(f"{where}.direction must not be zero")
@@ -334,4 +340,4 @@ def _term(entry: dict, where: str) -> tuple[str, float, tuple[float, float]]:
         if p["target"] is None:
             raise ConfigError(f"{where}: term 'distance_to_target' needs target = [X, Z] [m]")
         vector = _pair(p["target"], f"{where}.target")
-    return name, float(p["weight"]), vector
+    return name, float(p["weight"]), vector, window

@@ -33,8 +33,16 @@ SimulationOptions tight(IntegratorParameters integrator, Scalar dt) {
   return o;
 }
 
+Objective four_terms() {
+  return Objective({{ObjectiveKind::com_displacement, -1, Vec2(1, 0)},
+                    {ObjectiveKind::distance_to_target, 0.5, Vec2(0.001, 0.06)},
+                    {ObjectiveKind::heading, 1e-3, Vec2::Zero()},
+                    {ObjectiveKind::effort, 10, Vec2::Zero()}});
+}
+
 // The paper beam with tail and head couples, both cubic B-splines on [0, T/2, T] (5 functions each).
-ControlProblem end_torques(IntegratorParameters integrator, Scalar dt, Scalar t_end) {
+ControlProblem end_torques(IntegratorParameters integrator, Scalar dt, Scalar t_end, Objective objective = four_terms(),
+                           RoughPlane floor = RoughPlane(1.0, 1e-4, NormalPressure::weight)) {
   const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 40, 2, 2);
   DynamicLoads loads;
   loads.couples = {SectionCouple(mesh, mesh.face_set("tail")), SectionCouple(mesh, mesh.face_set("head"))};
@@ -42,13 +50,8 @@ ControlProblem end_torques(IntegratorParameters integrator, Scalar dt, Scalar t_
   loads.gravity = g;
   const Basis spline = std::make_shared<BSplineBasis>(std::vector<Scalar>{0, 0.5 * t_end, t_end});
   ControlledLoads controls({{0, spline}, {1, spline}}, {});
-  Objective objective({{ObjectiveKind::com_displacement, -1, Vec2(1, 0)},
-                       {ObjectiveKind::distance_to_target, 0.5, Vec2(0.001, 0.06)},
-                       {ObjectiveKind::heading, 1e-3, Vec2::Zero()},
-                       {ObjectiveKind::effort, 10, Vec2::Zero()}});
   return ControlProblem(mesh, StVenantKirchhoff(ElasticConstants(1.7e8, 0.48, 1.7e3)), ElementTechnology::stabilized,
-                        FloorSpec{RoughPlane(1.0, 1e-4, NormalPressure::weight)}, loads, controls, objective, t_end,
-                        tight(integrator, dt));
+                        FloorSpec{floor}, loads, controls, std::move(objective), t_end, tight(integrator, dt));
 }
 
 // Central differences of the value in the scaled parameters θ_j ± δ s_j, on the step
@@ -95,6 +98,41 @@ TEST(ControlGradient, SplineEndTorquesDefaultIntegrator) {
             1e-5);
 }
 
+TEST(ControlGradient, MeanSpeedAndFrictionDissipation) {
+  // The state-dependent running terms: the mean CoM speed along X over the last 40 ms, and
+  // the work lost to friction, each on its own.
+  const ControlProblem speed = end_torques(bossak(), 0, 0.1, Objective({{ObjectiveKind::mean_speed, -1, Vec2(1, 0), 0.04}}));
+  EXPECT_LT(gradient_error(speed, torques(), VecX::Constant(10, 1e-3), 1e-5, "Bossak, mean speed"), 1e-5);
+  const ControlProblem dissipation =
+      end_torques(bossak(), 0, 0.1, Objective({{ObjectiveKind::friction_dissipation, 1, Vec2::Zero()}}));
+  EXPECT_LT(gradient_error(dissipation, torques(), VecX::Constant(10, 1e-3), 1e-5, "Bossak, friction dissipation"),
+            1e-5);
+}
+
+TEST(ControlObjective, StateTermsAgreeWithTheRunsOwnAccount) {
+  // A window longer than the run: the mean speed is the CoM displacement over T, exactly.
+  const Scalar t_end = 0.1;
+  const ControlProblem problem = end_torques(bossak(), 0, t_end,
+                                             Objective({{ObjectiveKind::com_displacement, 1, Vec2(1, 0)},
+                                                        {ObjectiveKind::mean_speed, 1, Vec2(1, 0), 2 * t_end}}));
+  const ControlEvaluation e = problem.evaluate(torques(), false);
+  EXPECT_NEAR(e.terms[1], e.terms[0] / t_end, 1e-12 * std::abs(e.terms[0] / t_end));
+  // The dissipation ∫ −f·v dt (trapezoid in time) and the energy account's −∫ f·du
+  // (trapezoid in the displacement increments) are two quadratures of one integral:
+  // with fixed steps of 1, 0.5, 0.25 ms their difference falls at first order (measured
+  // 21.6 %, 11.2 %, 5.9 %; 2.1 % on the adaptive steps).
+  std::vector<Scalar> difference;
+  for (Scalar dt : {1e-3, 5e-4, 2.5e-4}) {
+    const ControlProblem fixed =
+        end_torques(bossak(), dt, t_end, Objective({{ObjectiveKind::friction_dissipation, 1, Vec2::Zero()}}));
+    const ControlEvaluation f = fixed.evaluate(torques(), false);
+    ASSERT_GT(f.end.energy.friction_dissipation, 0);
+    difference.push_back(std::abs(f.terms[0] / f.end.energy.friction_dissipation - 1));
+  }
+  for (std::size_t k = 1; k < difference.size(); ++k) EXPECT_LT(difference[k], 0.6 * difference[k - 1]);
+  EXPECT_LT(difference.back(), 0.07);
+}
+
 TEST(ControlGradient, MuscleWaveOnASoftNeoHookeanBody) {
   const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 20, 2, 2);
   DynamicLoads loads;
@@ -119,4 +157,11 @@ TEST(ControlProblem, BadInputNamesTheProblem) {
   EXPECT_THROW(problem.evaluate(VecX::Zero(10), false, {0.01}), InputError);
   const ControlProblem midpoint_run = end_torques(midpoint(), 1e-2, 0.02);
   EXPECT_THROW(midpoint_run.evaluate(VecX::Zero(10), true), InputError);
+  const ControlProblem snake_floor =
+      end_torques(bossak(), 1e-2, 0.02, four_terms(),
+                  RoughPlane(FrictionCoefficients{1.0, 1.5, 2.0}, 1e-4, NormalPressure::weight, FrictionLaw::paper,
+                             AnisotropicForm::direction));
+  EXPECT_THROW(snake_floor.evaluate(VecX::Zero(10), true), InputError);  // body-frame friction: not differentiated
+  EXPECT_NO_THROW(snake_floor.evaluate(VecX::Zero(10), false));           // its value is
+  EXPECT_THROW(Objective({{ObjectiveKind::mean_speed, 1, Vec2(1, 0), 0.0}}), InputError);  // no window
 }

@@ -37,7 +37,7 @@ TEST(Objective, TermsOfARigidMotion) {
     u[model.dofs().equation(n, 2)] = -s * X + c * Z - Z;
   }
   std::vector<Scalar> values;
-  objective.terminal(model, VecX::Zero(u.size()), u, values, nullptr);
+  objective.terminal(model, VecX::Zero(u.size()), u, ObjectiveRun{}, values, nullptr);
   EXPECT_NEAR(values[0], 0.03 / std::sqrt(2.0), 1e-14);
   EXPECT_NEAR(values[1], 0.04, 1e-14);
   EXPECT_NEAR(values[2], theta, 1e-12);
@@ -52,15 +52,15 @@ TEST(Objective, TerminalGradientMatchesCentralDifferences) {
   const VecX start = 1e-4 * VecX::Random(n), u = 1e-3 * VecX::Random(n);
   VecX analytic = VecX::Zero(n);
   std::vector<Scalar> values;
-  objective.terminal(model, start, u, values, &analytic);
+  objective.terminal(model, start, u, ObjectiveRun{}, values, &analytic);
   VecX fd(n);
   for (Index k = 0; k < n; ++k) {
     VecX p = u, m = u;
     p[k] += 1e-7;
     m[k] -= 1e-7;
     std::vector<Scalar> vp, vm;
-    objective.terminal(model, start, p, vp, nullptr);
-    objective.terminal(model, start, m, vm, nullptr);
+    objective.terminal(model, start, p, ObjectiveRun{}, vp, nullptr);
+    objective.terminal(model, start, m, ObjectiveRun{}, vm, nullptr);
     fd[k] = (objective.total(vp) - objective.total(vm)) / 2e-7;
   }
   EXPECT_LT((analytic - fd).norm(), 1e-7 * fd.norm());

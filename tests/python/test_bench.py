@@ -113,7 +113,7 @@ def test_scaling(report):
 
 def test_workloads(report):
     cases = {c["name"]: c for c in report["workloads"]["cases"]}
-    assert set(cases) == {"W1", "W2", "W3", "W4", "W5", "W6"}
+    assert set(cases) == {"W1", "W2", "W3", "W4", "W5", "W6", "W7"}
     for name, c in cases.items():
         assert c["completed"] and c["reference_completed"], name
         for key in ("wall_seconds", "steps", "newton_iterations", "factorizations", "min_step", "max_step"):
@@ -122,7 +122,7 @@ def test_workloads(report):
 
 
 def test_workloads_mirror_the_presets(report):
-    # W3 and W4 are the presets as shipped: the bench's parameters are the files'.
+    # W3, W4 and W7 are the presets as shipped: the bench's parameters are the files'.
     from elastoslide.config import load_config
 
     examples = Path(__file__).resolve().parents[2] / "examples"
@@ -139,7 +139,14 @@ def test_workloads_mirror_the_presets(report):
     assert gait.material.young == w4["young"] and gait.run["t_end"] == w4["t_end_preset"]
     wave = gait.source["loads"][0]["moment"]
     assert (wave["amplitude"], wave["period"], wave["wavelength"]) == (w4["amplitude"], w4["period"], w4["wavelength"])
-    for preset in (program_i, gait):  # the defaults, as the bench runs them
+    snake = load_config(examples / "snake_anisotropic.toml")
+    w7 = cases["W7"]
+    assert snake.material.young == w7["young"] and snake.run["t_end"] == w7["t_end_preset"]
+    wave = snake.source["loads"][0]["moment"]
+    assert (wave["amplitude"], wave["period"], wave["wavelength"]) == (w7["amplitude"], w7["period"], w7["wavelength"])
+    floor = snake.source["floor"]
+    assert (floor["forward"], floor["backward"], floor["lateral"]) == (w7["forward"], w7["backward"], w7["lateral"])
+    for preset in (program_i, gait, snake):  # the defaults, as the bench runs them
         assert set(preset.run) >= {"tolerance", "dt"} and preset.run["dt"] is None
         assert preset.run["tolerance"] == es.simulation.DEFAULTS.tolerance
         assert preset.simulation["integrator"] == es.simulation.DEFAULTS.integrator

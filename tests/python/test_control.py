@@ -79,6 +79,8 @@ def test_pickles_as_its_specification(problem):
     (lambda s: s["control"]["torques"][1]["basis"].update(period=-1.0), "period must be finite and > 0"),
     (lambda s: s["control"]["objective"].append({"term": "speed"}), "control.objective[3].term"),
     (lambda s: s["control"]["objective"][0].pop("direction"), "needs direction"),
+    (lambda s: s["control"]["objective"].append({"term": "mean_speed", "direction": [1.0, 0.0]}), "needs window > 0"),
+    (lambda s: s["control"]["objective"].append({"term": "mean_speed", "window": 0.01}), "needs direction"),
     (lambda s: s["control"].update(torques=[]), "at least one entry"),
     (lambda s: s["control"].update(torque=[]), "unknown key 'torque'"),
 ])
@@ -87,6 +89,19 @@ def test_bad_problems_name_the_key(change, message):
     change(spec)
     with pytest.raises(ConfigError, match=re.escape(message)):
         Problem(spec)
+
+
+def test_mean_speed_and_friction_dissipation(problem):
+    # A window longer than the run makes the mean speed the CoM displacement over t_end; the
+    # work lost to friction is positive (checked against the energy account in C++).
+    spec = copy.deepcopy(SPEC)
+    spec["control"]["objective"] = [{"term": "com_displacement", "direction": [1.0, 1.0]},
+                                    {"term": "mean_speed", "direction": [1.0, 1.0], "window": 1.0},
+                                    {"term": "friction_dissipation", "weight": 1.0}]
+    result = Problem(spec).evaluate(problem.initial)
+    terms = result["terms"]
+    assert terms["mean_speed"] == pytest.approx(terms["com_displacement"] / 0.02, rel=1e-12)
+    assert terms["friction_dissipation"] > 0
 
 
 def test_bad_theta_names_the_parameters(problem):

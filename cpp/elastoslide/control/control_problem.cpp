@@ -62,6 +62,26 @@ ControlEvaluation ControlProblem::evaluate(const VecX& theta, bool gradient,
   sample(0, m0);
   Eigen::MatrixXd g0, g1;
   if (sensitivity) g0 = sensitivity->couple_gradient();
+  // The friction power P = −f_C · v and dP/dθ = −(f_C − Cᵀv) · dv/dθ (C = −∂f_C/∂v per
+  // contact point) for the state terms, at the current state.
+  ObjectiveRun run;
+  VecX power_gradient = VecX::Zero(theta.size()), q;
+  auto power = [&] {
+    const VecX &f = sim.free_friction(), &v = sim.free_velocity();
+    if (sensitivity && sim.steps().size() > 0) {
+      q = f;
+      const auto& equations = sim.contact_equations();
+      for (std::size_t c = 0; c < equations.size(); ++c)
+        for (int i = 0; i < 2; ++i)
+          for (int j = 0; j < 2; ++j)
+            if (equations[c][i] >= 0 && equations[c][j] >= 0)
+              q[equations[c][i]] -= sensitivity->damping()[c](j, i) * v[equations[c][j]];
+      power_gradient.noalias() = -(sensitivity->velocity().transpose() * q);
+    }
+    return -f.dot(v);
+  };
+  objective_.state(0, t_end_, 0, model, u_start, power(), sensitivity ? &sensitivity->displacement() : nullptr,
+                   &power_gradient, run, out.terms, sensitivity ? &out.gradient : nullptr);
   Scalar last = 0;
   sim.set_step_callback([&] {
     const Scalar t = sim.time();
@@ -72,6 +92,9 @@ ControlEvaluation ControlProblem::evaluate(const VecX& theta, bool gradient,
     }
     objective_.running(t - last, m0, m1, sensitivity ? &g0 : nullptr, sensitivity ? &g1 : nullptr, out.terms,
                        sensitivity ? &out.gradient : nullptr);
+    objective_.state(t, t_end_, t - last, model, sim.free_displacement(), power(),
+                     sensitivity ? &sensitivity->displacement() : nullptr, &power_gradient, run, out.terms,
+                     sensitivity ? &out.gradient : nullptr);
     std::swap(m0, m1);
     std::swap(g0, g1);
     last = t;
@@ -86,7 +109,7 @@ ControlEvaluation ControlProblem::evaluate(const VecX& theta, bool gradient,
 
   VecX du;
   if (sensitivity) du.setZero(u_start.size());
-  objective_.terminal(model, u_start, sim.free_displacement(), out.terms, sensitivity ? &du : nullptr);
+  objective_.terminal(model, u_start, sim.free_displacement(), run, out.terms, sensitivity ? &du : nullptr);
   if (sensitivity) out.gradient += sensitivity->displacement().transpose() * du;
   out.value = objective_.total(out.terms);
   out.end = sim.snapshot();

@@ -41,6 +41,8 @@ public:
 
   const Eigen::MatrixXd& displacement() const { return su_; }  ///< du/dθ (free DOFs × parameters)
   const Eigen::MatrixXd& velocity() const { return sv_; }
+  /// −∂f_C/∂v per contact point at the last step's end (its step matrix's friction part).
+  const std::vector<Mat2>& damping() const { return damping_; }
   const Eigen::MatrixXd& acceleration() const { return sa_; }
   /// ∂M_k/∂θ of the couples at the current time (couples × parameters).
   const Eigen::MatrixXd& couple_gradient() const { return couple_gradient_; }

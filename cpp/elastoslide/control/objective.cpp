@@ -35,10 +35,11 @@ void add_com_gradient(const Model& model, const Vec2& w, VecX& gradient) {
 
 ObjectiveKind parse_objective_kind(const std::string& name) {
   for (ObjectiveKind k : {ObjectiveKind::com_displacement, ObjectiveKind::distance_to_target, ObjectiveKind::heading,
-                          ObjectiveKind::effort})
+                          ObjectiveKind::effort, ObjectiveKind::mean_speed, ObjectiveKind::friction_dissipation})
     if (name == objective_kind_name(k)) return k;
   throw InputError("unknown objective term '" + name +
-                   "': choose 'com_displacement', 'distance_to_target', 'heading' or 'effort'");
+                   "': choose 'com_displacement', 'distance_to_target', 'heading', 'effort', 'mean_speed' or "
+                   "'friction_dissipation'");
 }
 
 const char* objective_kind_name(ObjectiveKind kind) {
@@ -47,6 +48,8 @@ const char* objective_kind_name(ObjectiveKind kind) {
     case ObjectiveKind::distance_to_target: return "distance_to_target";
     case ObjectiveKind::heading: return "heading";
     case ObjectiveKind::effort: return "effort";
+    case ObjectiveKind::mean_speed: return "mean_speed";
+    case ObjectiveKind::friction_dissipation: return "friction_dissipation";
   }
   return "";
 }
@@ -56,11 +59,13 @@ Objective::Objective(std::vector<ObjectiveTerm> terms) : terms_(std::move(terms)
   for (ObjectiveTerm& t : terms_) {
     const std::string name = objective_kind_name(t.kind);
     require(std::isfinite(t.weight), "the weight of objective term '" + name + "' must be finite");
-    if (t.kind == ObjectiveKind::com_displacement) {
+    if (t.kind == ObjectiveKind::com_displacement || t.kind == ObjectiveKind::mean_speed) {
       const Scalar norm = t.vector.norm();
-      require(std::isfinite(norm) && norm > 0, "objective term 'com_displacement' needs a non-zero finite direction");
+      require(std::isfinite(norm) && norm > 0, "objective term '" + name + "' needs a non-zero finite direction");
       t.vector /= norm;
     }
+    if (t.kind == ObjectiveKind::mean_speed)
+      require(std::isfinite(t.window) && t.window > 0, "objective term 'mean_speed' needs a window > 0 [s]");
     if (t.kind == ObjectiveKind::distance_to_target)
       require(t.vector.allFinite(), "objective term 'distance_to_target' needs a finite target");
   }
@@ -72,8 +77,8 @@ Scalar Objective::total(const std::vector<Scalar>& values) const {
   return j;
 }
 
-void Objective::terminal(const Model& model, const VecX& u_start, const VecX& u_end, std::vector<Scalar>& values,
-                         VecX* gradient) const {
+void Objective::terminal(const Model& model, const VecX& u_start, const VecX& u_end, const ObjectiveRun& run,
+                         std::vector<Scalar>& values, VecX* gradient) const {
   values.resize(terms_.size(), 0.0);
   const Vec2 c_start = plane_com(model, u_start), c_end = plane_com(model, u_end);
   VecX work;
@@ -99,9 +104,48 @@ void Objective::terminal(const Model& model, const VecX& u_start, const VecX& u_
         }
         break;
       }
-      case ObjectiveKind::effort: break;
+      case ObjectiveKind::mean_speed: {
+        // The window's start was booked by state(): −d · c_a / (T − t_a) and its gradient.
+        const Scalar span = run.window_start.empty() ? NAN : run.t_end - run.window_start[k];
+        require(span > 0, "objective term 'mean_speed': its window ends within the last step (make it longer)");
+        values[k] += t.vector.dot(c_end) / span;
+        if (gradient) add_com_gradient(model, (t.weight / span) * t.vector, *gradient);
+        break;
+      }
+      case ObjectiveKind::effort:
+      case ObjectiveKind::friction_dissipation: break;
     }
   }
+}
+
+void Objective::state(Scalar t, Scalar t_end, Scalar h, const Model& model, const VecX& u, Scalar power,
+                      const Eigen::MatrixXd* su, const VecX* power_gradient, ObjectiveRun& run,
+                      std::vector<Scalar>& values, VecX* gradient) const {
+  values.resize(terms_.size(), 0.0);
+  if (run.window_start.size() != terms_.size()) run.window_start.assign(terms_.size(), NAN);
+  run.t_end = t_end;
+  const bool with_gradient = gradient && su && power_gradient;
+  VecX work;
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    const ObjectiveTerm& term = terms_[k];
+    if (term.kind == ObjectiveKind::mean_speed && std::isnan(run.window_start[k]) &&
+        t >= t_end - term.window - 1e-12 * t_end) {
+      run.window_start[k] = t;
+      if (t_end - t <= 0) continue;  // terminal() names it
+      values[k] -= term.vector.dot(plane_com(model, u)) / (t_end - t);
+      if (with_gradient) {
+        work.setZero(u.size());
+        add_com_gradient(model, (term.weight / (t_end - t)) * term.vector, work);
+        *gradient -= su->transpose() * work;
+      }
+    }
+    if (term.kind == ObjectiveKind::friction_dissipation && h > 0) {
+      values[k] += 0.5 * h * (run.power + power);
+      if (with_gradient) *gradient += (0.5 * h * term.weight) * (run.power_gradient + *power_gradient);
+    }
+  }
+  run.power = power;
+  if (with_gradient) run.power_gradient = *power_gradient;
 }
 
 void Objective::running(Scalar h, const std::vector<Scalar>& m0, const std::vector<Scalar>& m1,

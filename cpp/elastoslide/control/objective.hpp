@@ -10,7 +10,12 @@
 /// - heading: the body's rotation about +Y from t = 0 to T [rad], the Kabsch fit of
 ///   plane_rotation.hpp (within (−π, π], positive turning +Z toward +X);
 /// - effort: ∫₀ᵀ Σ_k M_k(t)² dt over the couples [N²·m²·s], by the trapezoidal rule on the
-///   run's steps (so its gradient is that of the discrete sum).
+///   run's steps (so its gradient is that of the discrete sum);
+/// - mean_speed: d · (c_T − c_a) / (T − t_a) [m/s], the mean CoM velocity along d over the
+///   last `window` seconds (a periodic gait's speed over its last periods), t_a the first
+///   step end at or after T − window (0 if the window is the whole run);
+/// - friction_dissipation: ∫₀ᵀ −f_C · v dt [J], the work lost to friction (a cost of
+///   transport's numerator), by the trapezoidal rule on the run's steps.
 
 #include <string>
 #include <vector>
@@ -20,10 +25,10 @@
 
 namespace elastoslide {
 
-enum class ObjectiveKind { com_displacement, distance_to_target, heading, effort };
+enum class ObjectiveKind { com_displacement, distance_to_target, heading, effort, mean_speed, friction_dissipation };
 
-/// "com_displacement" | "distance_to_target" | "heading" | "effort"; InputError naming
-/// the value otherwise.
+/// "com_displacement" | "distance_to_target" | "heading" | "effort" | "mean_speed" |
+/// "friction_dissipation"; InputError naming the value otherwise.
 ObjectiveKind parse_objective_kind(const std::string& name);
 const char* objective_kind_name(ObjectiveKind kind);
 
@@ -31,11 +36,21 @@ struct ObjectiveTerm {
   ObjectiveKind kind;
   Scalar weight = 1;
   Vec2 vector = Vec2::Zero();  ///< (X, Z): the direction, or the target point [m]
+  Scalar window = 0;           ///< mean_speed: the averaging time before T [s]
+};
+
+/// What the state-dependent running terms keep during a run (Objective::state).
+struct ObjectiveRun {
+  std::vector<Scalar> window_start;  ///< per term: mean_speed's t_a [s] (NaN: not reached yet)
+  Scalar t_end = 0;                  ///< T [s]
+  Scalar power = 0;                  ///< P = −f_C · v at the last step end [W]
+  VecX power_gradient;               ///< dP/dθ there
 };
 
 class Objective {
 public:
-  /// InputError for a non-finite weight, a zero direction or a non-finite target.
+  /// InputError for a non-finite weight, a zero direction, a non-finite target or a
+  /// mean_speed window that is not > 0.
   explicit Objective(std::vector<ObjectiveTerm> terms);
   const std::vector<ObjectiveTerm>& terms() const { return terms_; }
 
@@ -45,8 +60,17 @@ public:
   /// The terminal terms' J_k at the end state `u_end` (free DOFs) into values[k] (the
   /// running terms' entries untouched); if `gradient`, Σ w_k ∂J_k/∂u_end into it. `u_start`:
   /// the free displacements at t = 0.
-  void terminal(const Model& model, const VecX& u_start, const VecX& u_end, std::vector<Scalar>& values,
-                VecX* gradient) const;
+  void terminal(const Model& model, const VecX& u_start, const VecX& u_end, const ObjectiveRun& run,
+                std::vector<Scalar>& values, VecX* gradient) const;
+
+  /// The state-dependent running terms at t = 0 (`h` = 0) and after each step of size h
+  /// ending at t: the run's start of the mean_speed windows (d · c there, into values[k]
+  /// over T − t_a, and its θ-gradient with `su` = du/dθ into `gradient`) and the friction
+  /// dissipation's trapezoid with the power P = −f_C · v at t (`power_gradient`: dP/dθ).
+  /// Null `su` / `gradient`: values only.
+  void state(Scalar t, Scalar t_end, Scalar h, const Model& model, const VecX& u, Scalar power,
+             const Eigen::MatrixXd* su, const VecX* power_gradient, ObjectiveRun& run, std::vector<Scalar>& values,
+             VecX* gradient) const;
 
   /// Adds one step of size h to the running terms, from the couple moments m0 at its
   /// start to m1 at its end [N·m]; if `gradient`, adds Σ w_k ∂(step)/∂θ to it, g0 and g1

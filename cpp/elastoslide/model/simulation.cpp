@@ -757,6 +757,10 @@ void Simulation::step_jacobian(SparseMatrix& jacobian, std::vector<Mat2>& dampin
                                            "('bossak', 'hht' or 'trapezoidal')");
   require(!contact_ || plane_->normal_pressure == NormalPressure::weight,
           "step sensitivities need normal_pressure = 'weight' (the 'reaction' normal force lags a step)");
+  // Their step matrix would need the friction's axis and normal-force terms (not done).
+  require(!contact_ || (!plane_->body_frame() && plane_->contact == ContactKind::bilateral),
+          "step sensitivities need the isotropic plane on bilateral contact (body-frame friction and "
+          "unilateral contact are not differentiated yet)");
   require(!steps_.empty(), "step_jacobian() needs an accepted step");
   const Scalar h = steps_.back().dt, w = 1 - p.alpha_f;
   if (jacobian.nonZeros() != model_->assembler().pattern().nonZeros()) jacobian = model_->assembler().pattern();

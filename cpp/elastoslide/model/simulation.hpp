@@ -194,6 +194,7 @@ public:
   /// The current displacement and velocity on the free DOFs [m], [m/s].
   const VecX& free_displacement() const { return u_; }
   const VecX& free_velocity() const { return v_; }
+  const VecX& free_friction() const { return friction_; }  ///< f_C at the current state (free DOFs) [N]
 
 private:
   struct NewmarkSystem;
