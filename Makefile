@@ -29,6 +29,9 @@ test: install
 
 # The C++ core and its GoogleTest suite under AddressSanitizer + UndefinedBehaviorSanitizer,
 # in its own build folder: -O1 with Eigen's assertions on (no NDEBUG), any report fatal.
+# Left out: the control gradient checks on the 40×2×2 beam (20-odd runs each, 10-20 min
+# apiece under the sanitizers); ControlSensitivity.* runs the same code on a small problem.
+SANITIZE_EXCLUDE := ^ControlGradient\.|^ControlObjective\.
 SANITIZE_BUILD := build/sanitize
 SANITIZE_FLAGS := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 sanitize: setup
@@ -39,7 +42,8 @@ sanitize: setup
 	$(VENV)/bin/cmake --build $(SANITIZE_BUILD)
 	ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1 \
 	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 $(VENV)/bin/ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j2
+	OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 $(VENV)/bin/ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j2 \
+	  -E '$(SANITIZE_EXCLUDE)'
 
 demo: install
 	$(VENV)/bin/elastoslide reproduce --out out

@@ -13,6 +13,7 @@
 
 #include "elastoslide/control/bspline_basis.hpp"
 #include "elastoslide/control/control_problem.hpp"
+#include "elastoslide/control/piecewise_linear_basis.hpp"
 #include "elastoslide/error.hpp"
 #include "elastoslide/mesh/box_mesh.hpp"
 
@@ -107,6 +108,32 @@ TEST(ControlGradient, MeanSpeedAndFrictionDissipation) {
       end_torques(bossak(), 0, 0.1, Objective({{ObjectiveKind::friction_dissipation, 1, Vec2::Zero()}}));
   EXPECT_LT(gradient_error(dissipation, torques(), VecX::Constant(10, 1e-3), 1e-5, "Bossak, friction dissipation"),
             1e-5);
+}
+
+TEST(ControlSensitivity, SmallProblemWithEveryTermMatchesCentralDifferences) {
+  // A coarse beam (10×1×1), hat-function torques on [0, T] (4 parameters), 20 ms, every
+  // objective term at once: the gradient's whole path at a cost the sanitizer run affords
+  // (`make sanitize` leaves out the ControlGradient cases above, 20 runs of 40×2×2 each).
+  const Scalar t_end = 0.02;
+  const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 10, 1, 1);
+  DynamicLoads loads;
+  loads.couples = {SectionCouple(mesh, mesh.face_set("tail")), SectionCouple(mesh, mesh.face_set("head"))};
+  loads.couple_programs = {std::make_shared<ConstantProgram>(0.0), std::make_shared<ConstantProgram>(0.0)};
+  loads.gravity = g;
+  const Basis hats = std::make_shared<PiecewiseLinearBasis>(std::vector<Scalar>{0, t_end});
+  const ControlProblem problem(
+      mesh, StVenantKirchhoff(ElasticConstants(1.7e8, 0.48, 1.7e3)), ElementTechnology::stabilized,
+      FloorSpec{RoughPlane(1.0, 1e-4, NormalPressure::weight)}, loads, ControlledLoads({{0, hats}, {1, hats}}, {}),
+      Objective({{ObjectiveKind::com_displacement, -1, Vec2(1, 0)},
+                 {ObjectiveKind::distance_to_target, 0.5, Vec2(0.001, 0.06)},
+                 {ObjectiveKind::heading, 1e-3, Vec2::Zero()},
+                 {ObjectiveKind::effort, 10, Vec2::Zero()},
+                 {ObjectiveKind::mean_speed, -1e-2, Vec2(0, 1), 0.01},
+                 {ObjectiveKind::friction_dissipation, 1e2, Vec2::Zero()}}),
+      t_end, tight(bossak(), 0));
+  VecX theta(4);
+  theta << 2e-3, -1e-3, 0.5e-3, 1.5e-3;
+  EXPECT_LT(gradient_error(problem, theta, VecX::Constant(4, 1e-3), 1e-5, "small problem, every term"), 1e-5);
 }
 
 TEST(ControlObjective, StateTermsAgreeWithTheRunsOwnAccount) {
