@@ -73,10 +73,10 @@ public:
   /// The last evaluation's trial becomes the iterate.
   void accept() { accepted_ = trial_; }
   void save() { saved_ = accepted_; }
-  std::vector<Vec2> accepted_drags() const {
-    std::vector<Vec2> d(accepted_.size());
-    for (std::size_t c = 0; c < d.size(); ++c) d[c] = accepted_[c].drag;
-    return d;
+  /// The iterate's drags into `out` (its storage reused).
+  void accepted_drags(std::vector<Vec2>& out) const {
+    out.resize(accepted_.size());
+    for (std::size_t c = 0; c < out.size(); ++c) out[c] = accepted_[c].drag;
   }
   void restore() { accepted_ = saved_; }
 

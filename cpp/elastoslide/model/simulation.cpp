@@ -512,7 +512,8 @@ struct Simulation::NewmarkSystem {
     p.u = u;
     p.v = v;
     p.reaction_normal = sim.reaction_normal_;
-    p.drag = sim.iterating_ ? sim.drags_.accepted_drags() : std::vector<Vec2>{};
+    if (sim.iterating_) sim.drags_.accepted_drags(p.drag);
+    else p.drag.clear();
   }
 };
 
@@ -524,10 +525,10 @@ void Simulation::start_friction_iterates(const VecX& friction, Scalar mass_scale
   iterate_fraction_ = 0;
   if (!iterating_) return;
   drag_mass_scale_ = mass_scale;
-  std::vector<Vec2> drags(contact_equations_.size());
-  for (std::size_t c = 0; c < drags.size(); ++c) drags[c] = -contact_velocity(friction, c);  // λ = −f_C
-  drags_.start(drags);
-  contact_stiffness_.resize(drags.size(), 0);
+  start_drags_.resize(contact_equations_.size());
+  for (std::size_t c = 0; c < start_drags_.size(); ++c) start_drags_[c] = -contact_velocity(friction, c);  // λ = −f_C
+  drags_.start(start_drags_);
+  contact_stiffness_.resize(start_drags_.size(), 0);
 }
 
 bool Simulation::newmark_step(Scalar h, NewtonReport& report) {

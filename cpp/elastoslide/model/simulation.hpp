@@ -287,6 +287,7 @@ private:
   bool iterating_ = false;
   Scalar iterate_fraction_ = 0, drag_mass_scale_ = 0;
   std::vector<Scalar> contact_stiffness_;
+  std::vector<Vec2> start_drags_;  // a step's first drags, −f_C of the state it starts from
   Index inverted_element_ = -1;      // the element that made the last inadmissible evaluation so
   std::function<void()> step_callback_;  // set_step_callback()
 };
