@@ -308,6 +308,31 @@ TEST(LinearSolver, SolveDoesNotAllocateAfterTheFirstCall) {
   }
 }
 
+// A banded matrix (a beam meshed section by section is one in its DOF order): the DOF
+// order fills least, and CHOLMOD then factors the matrix as given, without the permuted
+// copy it would build in fresh memory at every factorization for a postordered one.
+TEST(LinearSolver, CholmodFactorsABandInPlace) {
+  const Index n = 600, band = 12;
+  std::vector<Eigen::Triplet<Scalar>> t;
+  for (Index i = 0; i < n; ++i)
+    for (Index j = std::max<Index>(0, i - band); j <= std::min(n - 1, i + band); ++j)
+      t.emplace_back(i, j, i == j ? 4.0 * band : -1.0 / (1 + std::abs(i - j)));
+  SparseMatrix a(n, n);
+  a.setFromTriplets(t.begin(), t.end());
+  es::CholmodSolver solver;
+  solver.factorize(a);
+  EXPECT_EQ(solver.factor_nonzeros(), n * (band + 1) - band * (band + 1) / 2);  // the band, no fill
+  allocations = 0;
+  counting = true;
+  for (int repeat = 0; repeat < 3; ++repeat) solver.factorize(a);
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
+  const VecX b = test_rhs(n);
+  VecX x;
+  solver.solve(b, x);
+  EXPECT_LT(relative_residual(a, x, b), 1e-13);
+}
+
 TEST(LinearSolver, SolveInPlace) {
   const SparseMatrix a = grid_operator(grid, 0.1, 0.3);
   const VecX b = test_rhs(a.rows());

@@ -87,6 +87,27 @@ void CholmodSolver::analyze(const SparseMatrix& a) {
     cholmod_free_factor(&factor_, &common_.c);  // leave the solver "never analyzed"
     fail("cholmod_analyze");
   }
+  if (factor_->ordering == CHOLMOD_POSTORDERED && !factor_->is_super) {
+    // The DOF order won, followed by CHOLMOD's postorder of the elimination tree: that
+    // only relabels (same fill), but a permuted factor makes every cholmod_factorize
+    // build a transposed, permuted copy of the matrix in fresh memory. Without it the
+    // matrix is factored as given: the 40×2×2 beam in 2.3 ms instead of 5.4 ms.
+    cholmod_common& c = common_.c;
+    const int nmethods = c.nmethods, ordering = c.method[0].ordering, postorder = c.postorder;
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_NATURAL;
+    c.postorder = 0;
+    cholmod_factor* natural = cholmod_analyze(&s, &c);
+    c.nmethods = nmethods;
+    c.method[0].ordering = ordering;
+    c.postorder = postorder;
+    if (natural != nullptr && c.status >= CHOLMOD_OK && !natural->is_super) {
+      cholmod_free_factor(&factor_, &c);
+      factor_ = natural;
+    } else {
+      cholmod_free_factor(&natural, &c);
+    }
+  }
   n_ = static_cast<Index>(a.rows());
   nonzeros_ = static_cast<Index>(a.nonZeros());
   // Exact nnz(L) for the chosen ordering, before supernodal amalgamation pads it.
@@ -161,7 +182,7 @@ void CholmodSolver::solve_simplicial(const VecX& b, VecX& x) {
   const auto* perm = static_cast<const Index*>(factor_->Perm);
   permuted_.resize(n_);
   Scalar* y = permuted_.data();
-  for (Index k = 0; k < n_; ++k) y[k] = b[perm[k]];
+  for (Index k = 0; k < n_; ++k) y[k] = perm ? b[perm[k]] : b[k];
   // Columns of consecutive rows are contiguous axpy / dot products; the others are
   // gathered and scattered.
   for (Index j = 0; j < n_; ++j) {
@@ -184,7 +205,7 @@ void CholmodSolver::solve_simplicial(const VecX& b, VecX& x) {
     y[j] = yj / value[start[j]];
   }
   x.resize(n_);
-  for (Index k = 0; k < n_; ++k) x[perm[k]] = y[k];
+  for (Index k = 0; k < n_; ++k) x[perm ? perm[k] : k] = y[k];
 }
 
 }  // namespace elastoslide
