@@ -45,6 +45,10 @@ std::unique_ptr<Simulation> turning_beam(const Case& c, std::shared_ptr<const Fr
   loads.couple_programs = {std::make_shared<Sine>(3e-3, 0.05, 0.0)};
   SimulationOptions options;
   options.integrator = c.integrator;
+  // Newton to 1e-9: a restored state's HHT forces F_n are evaluated afresh, equal to the
+  // run's own to round-off, and the default 1e-6 leaves such a difference amplified by
+  // the sticking points to 5e-12 of the motion (against 1e-12 below).
+  options.newton.residual_tolerance = 1e-9;
   RoughPlane plane(1.0, 1e-4, c.pressure);
   if (field) plane.set_field(std::move(field));
   return std::make_unique<Simulation>(mesh, StVenantKirchhoff(ElasticConstants(1.7e8, 0.48, 1.7e3)),

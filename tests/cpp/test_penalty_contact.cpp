@@ -66,8 +66,10 @@ TEST(UnilateralContact, BlockAtRestCarriesItsWeightAsRhoGH) {
   const ElasticConstants block(1.7e8, 0.0, 1.7e3);
   DynamicLoads loads;
   loads.gravity = g;
+  SimulationOptions options;
+  options.newton.residual_tolerance = 1e-9;  // the resultant is checked to 1e-9 of the weight
   Simulation sim(mesh, StVenantKirchhoff(block), ElementTechnology::stabilized, FloorSpec{unilateral()}, loads,
-                 SimulationOptions{});
+                 options);
   sim.initialize(nullptr, nullptr);
   sim.advance(0.01);
   const Snapshot s = sim.snapshot();

@@ -93,9 +93,11 @@ def test_unilateral_contact_api_and_errors():
 
 
 def test_a_block_on_unilateral_contact_rests_on_its_weight():
-    # At rest the normal forces carry the weight (1e-9) and every bottom node is closed.
+    # At rest the normal forces carry the weight (1e-9, Newton's tolerance here) and every
+    # bottom node is closed.
     block = es.Beam(length=0.02, width=0.02, height=0.01, divisions=(4, 4, 2))
-    res = es.Simulation(block, STIFF, es.RoughPlane(contact="unilateral"), gravity=G).run(t_end=0.01)
+    res = es.Simulation(block, STIFF, es.RoughPlane(contact="unilateral"), gravity=G).run(t_end=0.01,
+                                                                                          newton_tolerance=1e-9)
     weight = 1.7e3 * 0.02 * 0.02 * 0.01 * G
     np.testing.assert_allclose(res.normal_force.sum(axis=1), weight, rtol=1e-9)
     assert (res.normal_force > 0).all()

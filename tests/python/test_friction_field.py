@@ -50,9 +50,9 @@ def test_a_uniform_field_is_the_uniform_plane():
 def test_an_anisotropic_field_of_equal_coefficients_is_the_isotropic_plane():
     # The direction form with equal coefficients is the isotropic law exactly; the run
     # differs by its solver path only (LU, Newton on the displacements alone, both to
-    # Newton's tolerance): to 1e-9 of the motion (measured: 1.4e-11).
-    plane = turning(es.RoughPlane(mu=0.7))
-    field = turning(es.RoughPlane(mu=lambda x, z: (0.7, 0.7, 0.7), anisotropic=True))
+    # Newton's tolerance, 1e-9 here): to 1e-9 of the motion (measured: 1.4e-11).
+    plane = turning(es.RoughPlane(mu=0.7), newton_tolerance=1e-9)
+    field = turning(es.RoughPlane(mu=lambda x, z: (0.7, 0.7, 0.7), anisotropic=True), newton_tolerance=1e-9)
     difference = largest_difference(field, plane)
     print(f"[friction field] equal anisotropic coefficients vs the isotropic plane: {difference:.2e}")
     assert difference <= 1e-9

@@ -1,5 +1,6 @@
 #include "elastoslide/control/control_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -17,6 +18,7 @@ ControlProblem::ControlProblem(HexMesh mesh, Material material, ElementTechnolog
   require(std::isfinite(t_end_) && t_end_ > 0, "the control problem's t_end must be finite and > 0 [s], got " +
                                                    std::to_string(t_end_));
   require(controls_.size() > 0, "the control problem needs at least one controlled load");
+  options_.newton.residual_tolerance = std::min(options_.newton.residual_tolerance, newton_tolerance);
   // The start at rest does not depend on θ: the equilibrium with the controlled loads zero.
   Simulation rest(mesh_, material_, technology_, floor_, controls_.at_rest(mesh_, loads_), options_);
   rest.initialize(nullptr, nullptr);

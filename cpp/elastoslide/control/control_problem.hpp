@@ -29,7 +29,14 @@ struct ControlEvaluation {
 
 class ControlProblem {
 public:
-  /// InputError if t_end ≤ 0, or the controls do not fit the loads.
+  /// Newton's residual tolerance of the problem's runs at most [-]: the gradient is the
+  /// derivative of the converged steps' J, and a value solved only to the run default
+  /// (1e-6) is off it by more than the gradient checks' 1e-5 (measured 1.5e-3 in central
+  /// differences), which an optimizer's line search would see.
+  static constexpr Scalar newton_tolerance = 1e-9;
+
+  /// InputError if t_end ≤ 0, or the controls do not fit the loads. `options`' Newton
+  /// tolerance is tightened to newton_tolerance.
   ControlProblem(HexMesh mesh, Material material, ElementTechnology technology, std::optional<FloorSpec> floor,
                  DynamicLoads loads, ControlledLoads controls, Objective objective, Scalar t_end,
                  SimulationOptions options);

@@ -55,11 +55,15 @@ struct DynamicLoads {
 struct SimulationOptions {
   IntegratorParameters integrator = bossak();
   /// Newton's options. Default: modified Newton, the last factorization reused across
-  /// iterations and steps while it converges fast (NewtonOptions::reuse_factorization).
+  /// iterations and steps while it converges fast (NewtonOptions::reuse_factorization),
+  /// to a residual of 1e-6 of the step's force scale: a force balance within a millionth
+  /// is far inside the step error (the bench's workloads W1–W7 move by < 0.1 % of their
+  /// reference against 1e-9, with 25–40 % fewer iterations; 1e-5 cut 33–40 %).
   NewtonOptions newton = [] {
     NewtonOptions o;
     o.reuse_factorization = true;
     o.scale_by_initial_residual = false;
+    o.residual_tolerance = 1e-6;
     return o;
   }();
   StepControlOptions steps;
