@@ -57,8 +57,9 @@ struct SimulationOptions {
   /// Newton's options. Default: modified Newton, the last factorization reused across
   /// iterations and steps while it converges fast (NewtonOptions::reuse_factorization),
   /// to a residual of 1e-6 of the step's force scale: a force balance within a millionth
-  /// is far inside the step error (the bench's workloads W1–W7 move by < 0.1 % of their
-  /// reference against 1e-9, with 25–40 % fewer iterations; 1e-5 cut 33–40 %).
+  /// is far inside the step error (on the bench's workloads W1–W7 against 1e-9: 25–40 %
+  /// fewer iterations, accuracy within 0.1 percentage points; 1e-5 cut 33–40 % but took
+  /// W4 to 1.07 %).
   NewtonOptions newton = [] {
     NewtonOptions o;
     o.reuse_factorization = true;

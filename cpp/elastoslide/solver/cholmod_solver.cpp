@@ -91,7 +91,8 @@ void CholmodSolver::analyze(const SparseMatrix& a) {
     // The DOF order won, followed by CHOLMOD's postorder of the elimination tree: that
     // only relabels (same fill), but a permuted factor makes every cholmod_factorize
     // build a transposed, permuted copy of the matrix in fresh memory. Without it the
-    // matrix is factored as given: the 40×2×2 beam in 2.3 ms instead of 5.4 ms.
+    // matrix is factored as given: the 40×2×2 beam in 2.3 ms instead of 5.4 ms. (The
+    // factor keeps an identity Perm, so the solves stay as they are.)
     cholmod_common& c = common_.c;
     const int nmethods = c.nmethods, ordering = c.method[0].ordering, postorder = c.postorder;
     c.nmethods = 1;
@@ -182,7 +183,7 @@ void CholmodSolver::solve_simplicial(const VecX& b, VecX& x) {
   const auto* perm = static_cast<const Index*>(factor_->Perm);
   permuted_.resize(n_);
   Scalar* y = permuted_.data();
-  for (Index k = 0; k < n_; ++k) y[k] = perm ? b[perm[k]] : b[k];
+  for (Index k = 0; k < n_; ++k) y[k] = b[perm[k]];
   // Columns of consecutive rows are contiguous axpy / dot products; the others are
   // gathered and scattered.
   for (Index j = 0; j < n_; ++j) {
@@ -205,7 +206,7 @@ void CholmodSolver::solve_simplicial(const VecX& b, VecX& x) {
     y[j] = yj / value[start[j]];
   }
   x.resize(n_);
-  for (Index k = 0; k < n_; ++k) x[perm ? perm[k] : k] = y[k];
+  for (Index k = 0; k < n_; ++k) x[perm[k]] = y[k];
 }
 
 }  // namespace elastoslide
