@@ -201,7 +201,7 @@ struct Divisions {
 // ---------------------------------------------------------------------------------------
 // 1. Kernel throughput
 
-// Flops of one integration point with the tangent (hex8_detail::add_law_point), counted
+// Flops of one integration point with the tangent (hex8_detail::add_points), counted
 // from the code (1 FMA = 2 flops; transcendental calls not counted):
 //   H = uᵀ∇N            3×3 entries × 8 FMA                     72 FMA    144
 //   F = I + H, det F    3 adds; cofactor expansion 9 mul + 5 add              17
@@ -355,8 +355,9 @@ struct AssemblyResult {
   Index elements = 0, dofs = 0, nonzeros = 0;
   double setup_seconds = 0;
   std::vector<int> threads;
-  std::vector<Timing> timings;  // per thread count
-  double peak_rss_mib = -1;     // of model, assembly and CHOLMOD factorization together
+  std::vector<Timing> timings;           // per thread count
+  std::vector<Timing> residual_timings;  // the residual alone (Newton's other evaluations), per thread count
+  double peak_rss_mib = -1;              // of model, assembly and CHOLMOD factorization together
 };
 
 struct CholmodResult {
@@ -397,6 +398,10 @@ void assemble_and_factor(const Divisions& d, int max_threads, double budget, Ass
       const Evaluation ev = model.evaluate(u, loads, residual, &tangent);
       if (!ev.admissible()) throw std::runtime_error("assembly benchmark: inadmissible state");
     }));
+    asm_out.residual_timings.push_back(time_repeated(5, 2000, budget, [&] {
+      if (!model.evaluate(u, loads, residual, nullptr).admissible())
+        throw std::runtime_error("assembly benchmark: inadmissible state");
+    }));
   }
   std::cerr << "[bench] assembly " << d.name() << " (" << asm_out.dofs << " dofs): " << asm_out.timings.front().median
             << " s (1 thread), " << asm_out.timings.back().median << " s (" << max_threads << ")\n";
@@ -430,8 +435,9 @@ void assembly_and_cholmod_sections(Json& json, bool quick) {
     assemble_and_factor(d, 2, budget, assembly.back(), cholmod.back());
   }
   json.begin_object("assembly");
-  json.field("what", "Model::evaluate: residual + tangent, stabilized element, St. Venant-Kirchhoff, paper data, "
-                     "beam 0.1 x 0.005 x 0.005 m clamped at the tail, zero displacement");
+  json.field("what", "Model::evaluate: residual + tangent (residual_*: the residual alone), stabilized element, "
+                     "St. Venant-Kirchhoff, paper data, beam 0.1 x 0.005 x 0.005 m clamped at the tail, zero "
+                     "displacement");
   json.field("statistic", "median (and best) after one warm-up, of at least 5 calls and at least 0.25 s "
                           "(0.01 s with --quick), at most 500 calls");
   // Below this element count the Assembler runs one thread whatever the OpenMP setting.
@@ -448,7 +454,9 @@ void assembly_and_cholmod_sections(Json& json, bool quick) {
     for (std::size_t k = 0; k < a.threads.size(); ++k) {
       const Timing& t = a.timings[k];
       json.begin_object().field("threads", a.threads[k]).field("seconds", t.median).field("best_seconds", t.best);
-      json.field("repetitions", t.repetitions).field("elements_per_s", a.elements / t.median).end_object();
+      json.field("repetitions", t.repetitions).field("elements_per_s", a.elements / t.median);
+      json.field("residual_seconds", a.residual_timings[k].median).field("residual_best_seconds", a.residual_timings[k].best);
+      json.end_object();
     }
     json.end_array();
     json.field("speedup", a.timings.front().median / a.timings.back().median);

@@ -48,11 +48,18 @@ inline Mat83 shape_derivatives(const Vec3& xi) {
 /// Reference geometry of one element at its 2×2×2 Gauss points: material
 /// gradients dN_a/dX (8×3 each) and weights w_q det(dX/dξ). Computed once per mesh.
 struct Geometry {
-  std::array<Mat83, 8> grad;  ///< dN/dX at each Gauss point
+  /// The gradients dN/dX side by side, 8×27: columns 0–2 the volume average (the
+  /// mean-strain gradient), columns 3(q+1) … 3(q+1)+2 those at Gauss point q. One product
+  /// uᵀ G gives an element's nine displacement gradients (hex8_kernel.hpp).
+  Eigen::Matrix<Scalar, 8, 27> gradients;
   std::array<Scalar, 8> dvol; ///< Gauss weight times Jacobian determinant [m³]
   Scalar volume = 0;          ///< element reference volume [m³]
-  Mat83 mean_grad;            ///< volume average of dN/dX (the mean-strain gradient)
   Mat3 edges;                 ///< columns: the element's edge vectors 2 dX/dξ_J at the centre [m]
+
+  /// dN/dX at Gauss point q (8×3).
+  auto grad(int q) const { return gradients.middleCols<3>(3 * (q + 1)); }
+  /// The volume average of dN/dX (8×3).
+  auto mean_grad() const { return gradients.leftCols<3>(); }
 };
 
 /// Minimum of det(dX/dξ) over the 8 corners and the 8 Gauss points of an element
@@ -68,17 +75,18 @@ inline Scalar min_jacobian(const Mat83& x) {
 /// Reference geometry of an element with node coordinates `x`; requires min_jacobian(x) > 0.
 inline Geometry geometry(const Mat83& x) {
   Geometry g;
-  g.mean_grad.setZero();
+  g.gradients.setZero();
+  auto mean = g.gradients.leftCols<3>();
   const auto& rule = gauss_2x2x2();
   for (int q = 0; q < 8; ++q) {
     const Mat83 dn = shape_derivatives(rule[q].xi);
     const Mat3 jac = x.transpose() * dn;  // dX_I/dξ_J
-    g.grad[q] = dn * jac.inverse();
+    g.gradients.middleCols<3>(3 * (q + 1)) = dn * jac.inverse();
     g.dvol[q] = rule[q].weight * jac.determinant();
     g.volume += g.dvol[q];
-    g.mean_grad += g.dvol[q] * g.grad[q];
+    mean += g.dvol[q] * g.grad(q);
   }
-  g.mean_grad /= g.volume;
+  mean /= g.volume;
   const Mat3 jac0 = x.transpose() * shape_derivatives(Vec3::Zero());
   g.edges = 2.0 * jac0;
   return g;

@@ -71,21 +71,16 @@ inline Mat3 deformation_gradient(const Mat83& grad, const Mat83& u) {
 
 namespace hex8_detail {
 
-/// Adds weight w times a point's force and (if out.tangent) the UPPER 8-row slabs of its
-/// tangent, from F, S and ℂ at the point (grad: dN/dX there). The tangent's lower part
-/// below the slabs is left stale: finish_tangent() mirrors it once per element.
+/// Adds the UPPER 8-row slabs of one point's tangent to k, from F and the point's
+/// weighted S and ℂ (w S, w ℂ; grad: dN/dX there). The lower part below the slabs is left
+/// stale: finish_tangent() mirrors it once per element.
 ///
 /// Layout, chosen for SIMD: Bᵀ (24×6, column-major, δE = B δu in engineering Voigt) and
-/// (ℂB)ᵀ = Bᵀ(wℂ) are tall matrices whose 24-long columns are three 8-double vectors;
-/// column j of Bᵀ(ℂB) is then Bᵀ times the j-th row of Bᵀ(wℂ), computed only for the
+/// (ℂB)ᵀ = Bᵀℂ are tall matrices whose 24-long columns are three 8-double vectors;
+/// column j of Bᵀ(ℂB) is then Bᵀ times the j-th row of Bᵀℂ, computed only for the
 /// 8-row slabs that reach the diagonal (rows < 8⌈(j+1)/8⌉): 2/3 of the full product.
-inline void add_point(const Mat83& grad, Scalar w, const Mat3& f, const Mat3& s, const Mat6& c, const ElementOutput& out) {
-  // f_a = P ∇N_a with P = F S the first Piola–Kirchhoff stress.
-  const Eigen::Matrix<Scalar, 8, 3> fa = grad * (w * f * s).transpose();
-  for (int a = 0; a < 8; ++a) out.force.segment<3>(3 * a) += fa.row(a).transpose();
-  if (!out.tangent) return;
-  Mat24& k = *out.tangent;
-
+template <class Grad>
+void add_point_tangent(const Grad& grad, const Mat3& f, const Mat3& s, const Mat6& c, Mat24& k) {
   Eigen::Matrix<Scalar, 24, 6> bt;
   for (int a = 0; a < 8; ++a) {
     const Scalar g0 = grad(a, 0), g1 = grad(a, 1), g2 = grad(a, 2);
@@ -99,7 +94,7 @@ inline void add_point(const Mat83& grad, Scalar w, const Mat3& f, const Mat3& s,
       bt(row, 5) = f(i, 2) * g0 + f(i, 0) * g2;
     }
   }
-  const Eigen::Matrix<Scalar, 24, 6> cbt = bt * (w * c);  // (ℂB)ᵀ, ℂ symmetric
+  const Eigen::Matrix<Scalar, 24, 6> cbt = bt * c;  // (ℂB)ᵀ, ℂ symmetric
   for (int j = 0; j < 24; ++j) {
     const Vec6 cb = cbt.row(j).transpose();
     k.col(j).segment<8>(0).noalias() += bt.topRows<8>() * cb;
@@ -107,7 +102,7 @@ inline void add_point(const Mat83& grad, Scalar w, const Mat3& f, const Mat3& s,
     if (j >= 16) k.col(j).segment<8>(16).noalias() += bt.bottomRows<8>() * cb;
   }
   // Geometric stiffness δ_ij ∇N_aᵀ S ∇N_b, upper node blocks (a ≤ b).
-  const Eigen::Matrix<Scalar, 8, 3> gs = grad * (w * s);
+  const Eigen::Matrix<Scalar, 8, 3> gs = grad * s;
   for (int b = 0; b < 8; ++b)
     for (int a = 0; a <= b; ++a) {
       const Scalar g = gs.row(a).dot(grad.row(b));
@@ -123,48 +118,62 @@ inline void finish_tangent(const ElementOutput& out) {
     for (int i = j + 1; i < 24; ++i) k(i, j) = k(j, i);
 }
 
-/// H, F and the Green strain E = ½(H + Hᵀ + HᵀH) (not ½(FᵀF − I): no cancellation at
-/// small strain) at a point; false if det F ≤ 0.
-inline bool point_kinematics(const Mat83& grad, const Mat83& u, Mat3& f, Mat3& e) {
-  const Mat3 h = u.transpose() * grad;  // displacement gradient H
+/// F = I + H and the Green strain E = ½(H + Hᵀ + HᵀH) (not ½(FᵀF − I): no cancellation
+/// at small strain) from the displacement gradient H; false if det F ≤ 0.
+inline bool point_kinematics(const Mat3& h, Mat3& f, Mat3& e) {
   f = Mat3::Identity() + h;
   e = 0.5 * (h + h.transpose() + h.transpose() * h);
   return f.determinant() > 0;
 }
 
-/// One point of weight w: energy, force and the upper tangent slabs (see add_point).
-template <class Law>
-bool add_law_point(const Law& law, const Mat83& grad, Scalar w, const Mat83& u, const ElementOutput& out) {
-  Mat3 f, e, s;
-  Mat6 c;  // read by add_point only with a tangent
-  Scalar energy;
-  if (!point_kinematics(grad, u, f, e) || !law.response(e, s, energy, out.tangent ? &c : nullptr)) return false;
-  out.energy += w * energy;
-  add_point(grad, w, f, s, c, out);
-  return true;
+/// Adds the energy, force and (if out.tangent) tangent of an element's points p ∈
+/// [first, 9): p = 0 the mean gradient, p = q + 1 Gauss point q (Geometry::gradients).
+/// `point(p, E, S, W, ℂ)` sets the point's weighted stress w_p S, energy w_p W and, if ℂ
+/// is not null, w_p ℂ; false if the law rejects E. The nine displacement gradients come
+/// from one product H = uᵀ G, and the force f_a = Σ_p (w_p F_p S_p) ∇N_a,p from one
+/// more, G (w P)ᵀ stacked. Returns false if a point has det F ≤ 0 or a rejected strain
+/// (the result is then incomplete).
+template <class Point>
+bool add_points(const hex8::Geometry& geo, const Mat83& u, int first, Point&& point, const ElementOutput& out) {
+  // lazyProduct: coefficient-wise, as Eigen does for small products only below 20 in sum of sizes.
+  const Eigen::Matrix<Scalar, 3, 27> h = u.transpose().lazyProduct(geo.gradients);
+  Eigen::Matrix<Scalar, 3, 27> wp = Eigen::Matrix<Scalar, 3, 27>::Zero();  // columns 3p…3p+2: w_p P_p
+  bool ok = true;
+  for (int p = first; p < 9; ++p) {
+    Mat3 f, e, s;
+    Mat6 c;  // read only with a tangent
+    Scalar w;
+    if (!point_kinematics(h.middleCols<3>(3 * p), f, e) || !point(p, e, s, w, out.tangent ? &c : nullptr)) {
+      ok = false;
+      continue;
+    }
+    out.energy += w;
+    wp.middleCols<3>(3 * p).noalias() = f * s;
+    if (out.tangent) add_point_tangent(geo.gradients.middleCols<3>(3 * p), f, s, c, *out.tangent);
+  }
+  const Mat83 fa = geo.gradients.lazyProduct(wp.transpose());
+  for (int a = 0; a < 8; ++a) out.force.segment<3>(3 * a) += fa.row(a).transpose();
+  finish_tangent(out);
+  return ok;
+}
+
+/// Scales a point's S, W and (if given) ℂ by its weight w.
+inline void weigh(Scalar w, Mat3& s, Scalar& energy, Mat6* c) {
+  s *= w;
+  energy *= w;
+  if (c) *c *= w;
 }
 
 }  // namespace hex8_detail
 
-/// Adds `scale` times one integration point's energy, force and (if `with_tangent`)
-/// tangent to `out`; `dvol` is the point's reference volume. Returns false if
-/// det F ≤ 0 or the law rejects the strain (the result is then incomplete).
-template <class Law>
-bool add_integration_point(const Law& law, const Mat83& grad, Scalar dvol, const Mat83& u, Scalar scale,
-                           bool with_tangent, ElementResult& out) {
-  const ElementOutput o(out, with_tangent);
-  const bool ok = hex8_detail::add_law_point(law, grad, scale * dvol, u, o);
-  hex8_detail::finish_tangent(o);
-  return ok;
-}
-
 /// Full-integration (2×2×2) element. Adds to `out`; returns false on det F ≤ 0.
 template <class Law>
 bool plain_element(const Law& law, const hex8::Geometry& geo, const Mat83& u, const ElementOutput& out) {
-  bool ok = true;
-  for (int q = 0; q < 8; ++q) ok &= hex8_detail::add_law_point(law, geo.grad[q], geo.dvol[q], u, out);
-  hex8_detail::finish_tangent(out);
-  return ok;
+  return hex8_detail::add_points(geo, u, 1, [&](int p, const Mat3& e, Mat3& s, Scalar& w, Mat6* c) {
+    if (!law.response(e, s, w, c)) return false;
+    hex8_detail::weigh(geo.dvol[p - 1], s, w, c);
+    return true;
+  }, out);
 }
 
 template <class Law>
@@ -211,22 +220,24 @@ inline ElasticConstants stabilization_constants(const ElasticConstants& c) {
 template <class Law>
 bool stabilized_element(const Law& law, const Law& stab, Scalar phi, const hex8::Geometry& geo, const Mat83& u,
                         const ElementOutput& out) {
-  // The two mean-strain terms V W(F̄) − φ V W_s(F̄) share F̄ and B: one point with
-  // S = S − φ S_s and ℂ = ℂ − φ ℂ_s.
-  Mat3 f, e, s, s_stab;
-  Mat6 c, c_stab;  // only with a tangent
-  Scalar w, w_stab;
-  const bool tangent = out.tangent != nullptr;
-  bool ok = hex8_detail::point_kinematics(geo.mean_grad, u, f, e) &&
-            law.response(e, s, w, tangent ? &c : nullptr) && stab.response(e, s_stab, w_stab, tangent ? &c_stab : nullptr);
-  if (ok) {
-    out.energy += geo.volume * (w - phi * w_stab);
-    if (tangent) c -= phi * c_stab;
-    hex8_detail::add_point(geo.mean_grad, geo.volume, f, s - phi * s_stab, c, out);
-  }
-  for (int q = 0; q < 8; ++q) ok &= hex8_detail::add_law_point(stab, geo.grad[q], phi * geo.dvol[q], u, out);
-  hex8_detail::finish_tangent(out);
-  return ok;
+  return hex8_detail::add_points(geo, u, 0, [&](int p, const Mat3& e, Mat3& s, Scalar& w, Mat6* c) {
+    if (p > 0) {  // Gauss point p − 1: φ W_s
+      if (!stab.response(e, s, w, c)) return false;
+      hex8_detail::weigh(phi * geo.dvol[p - 1], s, w, c);
+      return true;
+    }
+    // The two mean-strain terms V W(F̄) − φ V W_s(F̄) share F̄ and B: one point with
+    // S − φ S_s and ℂ − φ ℂ_s.
+    Mat3 s_stab;
+    Mat6 c_stab;
+    Scalar w_stab;
+    if (!law.response(e, s, w, c) || !stab.response(e, s_stab, w_stab, c ? &c_stab : nullptr)) return false;
+    s -= phi * s_stab;
+    w -= phi * w_stab;
+    if (c) *c -= phi * c_stab;
+    hex8_detail::weigh(geo.volume, s, w, c);
+    return true;
+  }, out);
 }
 
 template <class Law>

@@ -61,7 +61,7 @@ void ActiveMoment::add_element(Index e, const hex8::Geometry& geometry, const Ma
   for (int q = 0; q < 8; ++q) {
     const std::size_t k = 8 * static_cast<std::size_t>(e) + q;
     const Scalar s = moments[station_of_[k]] * lever_[k] * geometry.dvol[q];  // σ_a dV
-    const auto dz = geometry.grad[q].col(2);                                  // ∂N_a/∂Z
+    const auto dz = geometry.grad(q).col(2);                                  // ∂N_a/∂Z
     const Vec3 fibre = Vec3::UnitZ() + u.transpose() * dz;                   // F e_Z
     for (int a = 0; a < 8; ++a) force.segment<3>(3 * a) += (s * dz[a]) * fibre;
     if (!tangent) continue;

@@ -201,7 +201,7 @@ void Model::element_strain_stress(const NodeArray& displacement,
   std::visit(
       [&](const auto& law) {
         for (Index e = 0; e < ne; ++e) {
-          const Mat3 h = element_displacement(displacement, e).transpose() * geometry_[e].mean_grad;
+          const Mat3 h = element_displacement(displacement, e).transpose() * geometry_[e].mean_grad();
           const Mat3 f = Mat3::Identity() + h;
           const Scalar j = f.determinant();
           require(j > 0, "element " + std::to_string(e) + " is inverted (det F = " + std::to_string(j) + ")");
