@@ -1,6 +1,7 @@
 // Active (muscle) moment: its nodal forces are those of the end couples −M (tail),
 // +M (head) on the undeformed beam (1e-12), sum to zero and have zero moment on any
-// deformed shape (1e-12), its load stiffness is ∂f/∂u by central differences; a
+// deformed shape (1e-12), the element kernels take it as a stress with the same forces
+// and their derivative (central differences) as load stiffness; a
 // uniform M_a rolls a clamped beam into the elastica arc of curvature M/EI; and a
 // floating, frictionless body driven by a travelling wave keeps its centre of mass and
 // its zero angular momentum.
@@ -35,7 +36,7 @@ NodeArray active_forces(const HexMesh& mesh, const ActiveMoment& active, const N
     Mat83 ue;
     for (int a = 0; a < 8; ++a) ue.row(a) = u.row(mesh.elements(e, a));
     Vec24 fe = Vec24::Zero();
-    active.add_element(e, hex8::geometry(mesh.element_nodes(e)), ue, moments, fe, nullptr);
+    active.add_element(e, hex8::geometry(mesh.element_nodes(e)), ue, moments, fe);
     for (int a = 0; a < 8; ++a) f.row(mesh.elements(e, a)) += fe.segment<3>(3 * a).transpose();
   }
   return f;
@@ -103,30 +104,50 @@ TEST(ActiveMoment, ForcesAreSelfEquilibratedOnAnyShape) {
   EXPECT_LT(moment.norm(), 1e-12 * scale * l);
 }
 
-TEST(ActiveMoment, LoadStiffnessIsTheForceDerivative) {
+TEST(ActiveMoment, TheKernelsFibreStressGivesItsForceAndLoadStiffness) {
+  // The element kernels take σ_a as a stress (add_fibre_stress): with it, an element's
+  // force gains add_element's forces (1e-12) and its tangent gains their derivative by
+  // central differences (1e-7), for both element technologies.
   const HexMesh mesh = make_beam_mesh(l, b, h, 2, 1, 1);
   const auto wave = std::make_shared<TravellingWave>(3e-3, 0.5, 0.07, 0.4, std::make_shared<ConstantProgram>(1.0));
   const ActiveMoment active(mesh, wave);
   std::vector<Scalar> moments;
   active.sample(0.2, moments);
-  const NodeArray u = deformed(mesh);
+  const NodeArray u = 0.2 * deformed(mesh);  // a fifth of it: the whole one inverts the material
   const hex8::Geometry g = hex8::geometry(mesh.element_nodes(1));
   Mat83 ue;
   for (int a = 0; a < 8; ++a) ue.row(a) = u.row(mesh.elements(1, a));
-  Vec24 f = Vec24::Zero();
-  Mat24 k = Mat24::Zero();
-  active.add_element(1, g, ue, moments, f, &k);
-  auto force = [&](const Eigen::VectorXd& q) {
+  FibreStress sigma{};
+  active.add_fibre_stress(1, moments, sigma);
+  auto active_force = [&](const Eigen::VectorXd& q) {
     Mat83 uq;
     for (int a = 0; a < 8; ++a) uq.row(a) = q.segment<3>(3 * a).transpose();
     Vec24 fq = Vec24::Zero();
-    active.add_element(1, g, uq, moments, fq, nullptr);
+    active.add_element(1, g, uq, moments, fq);
     return Eigen::VectorXd(fq);
   };
   Eigen::VectorXd q(24);
   for (int a = 0; a < 8; ++a) q.segment<3>(3 * a) = ue.row(a).transpose();
-  EXPECT_LT(elastoslide::testing::relative_error(k, elastoslide::testing::fd_jacobian(force, q, 1e-7)), 1e-7);
-  EXPECT_LT((k - k.transpose()).norm(), 1e-14 * k.norm());
+  const Eigen::MatrixXd stiffness = elastoslide::testing::fd_jacobian(active_force, q, 1e-7);
+  // A soft material (elastic forces 5× the active ones), so that neither masks the other.
+  const ElasticConstants soft(1e3, 0.48, 1.7e3);
+  const NeoHookean law(soft);
+  const NeoHookean stab = law.with_constants(stabilization_constants(soft));
+  for (const bool plain : {true, false}) {
+    ElementResult with, without;
+    auto element = [&](ElementResult& r, const FibreStress* fibre) {
+      const ElementOutput out(r, true);
+      return plain ? plain_element(law, g, ue, out, fibre)
+                   : stabilized_element(law, stab, stabilization_parameter(g, soft.poisson), g, ue, out, fibre);
+    };
+    ASSERT_TRUE(element(with, &sigma));
+    ASSERT_TRUE(element(without, nullptr));
+    const Eigen::VectorXd added = active_force(q);
+    EXPECT_LT((with.force - without.force - added).norm(), 1e-12 * added.norm()) << (plain ? "plain" : "stabilized");
+    EXPECT_LT(elastoslide::testing::relative_error(Eigen::MatrixXd(with.tangent - without.tangent), stiffness), 1e-7)
+        << (plain ? "plain" : "stabilized");
+    EXPECT_EQ(with.energy, without.energy);  // a load, not an energy of the material
+  }
 }
 
 TEST(ActiveMoment, UniformMomentRollsAClampedBeamIntoTheElastica) {

@@ -26,6 +26,7 @@
 ///   here with the Poisson contraction included (see stabilization_parameter()).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -62,6 +63,12 @@ struct ElementOutput {
   ElementOutput(Scalar& energy_, Vec24& force_, Mat24* tangent_) : energy(energy_), force(force_), tangent(tangent_) {}
   ElementOutput(ElementResult& r, bool with_tangent) : ElementOutput(r.energy, r.force, with_tangent ? &r.tangent : nullptr) {}
 };
+
+/// An active fibre stress σ at each of the 8 Gauss points [Pa]: the second Piola–Kirchhoff
+/// stress σ e_Z ⊗ e_Z added to the material's there, with no energy of its own (the active
+/// moments' muscle stress, active_moment.hpp). Adding it to S gives its force
+/// ∫ σ (∂N_a/∂Z) F e_Z dV and its load stiffness through the geometric term.
+using FibreStress = std::array<Scalar, 8>;
 
 /// Deformation gradient F = I + Σ_a u_a ⊗ ∇N_a from material gradients `grad` (8×3)
 /// and nodal displacements `u` (8×3).
@@ -164,14 +171,22 @@ inline void weigh(Scalar w, Mat3& s, Scalar& energy, Mat6* c) {
   if (c) *c *= w;
 }
 
+/// Adds Gauss point q's fibre stress, if any, weighted by its volume dvol, to its S.
+inline void add_fibre_stress(const FibreStress* fibre, int q, Scalar dvol, Mat3& s) {
+  if (fibre) s(2, 2) += dvol * (*fibre)[q];
+}
+
 }  // namespace hex8_detail
 
-/// Full-integration (2×2×2) element. Adds to `out`; returns false on det F ≤ 0.
+/// Full-integration (2×2×2) element, with the fibre stress `fibre` if given. Adds to
+/// `out`; returns false on det F ≤ 0.
 template <class Law>
-bool plain_element(const Law& law, const hex8::Geometry& geo, const Mat83& u, const ElementOutput& out) {
+bool plain_element(const Law& law, const hex8::Geometry& geo, const Mat83& u, const ElementOutput& out,
+                   const FibreStress* fibre = nullptr) {
   return hex8_detail::add_points(geo, u, 1, [&](int p, const Mat3& e, Mat3& s, Scalar& w, Mat6* c) {
     if (!law.response(e, s, w, c)) return false;
     hex8_detail::weigh(geo.dvol[p - 1], s, w, c);
+    hex8_detail::add_fibre_stress(fibre, p - 1, geo.dvol[p - 1], s);
     return true;
   }, out);
 }
@@ -216,14 +231,16 @@ inline ElasticConstants stabilization_constants(const ElasticConstants& c) {
 
 /// Mean-strain element with energy-sampling stabilization (see the file comment).
 /// `stab` is the same law with stabilization_constants(); `phi` from
-/// stabilization_parameter(). Adds to `out`; returns false on det F ≤ 0.
+/// stabilization_parameter(); the fibre stress `fibre`, if given, acts at the Gauss points
+/// with their full volume. Adds to `out`; returns false on det F ≤ 0.
 template <class Law>
 bool stabilized_element(const Law& law, const Law& stab, Scalar phi, const hex8::Geometry& geo, const Mat83& u,
-                        const ElementOutput& out) {
+                        const ElementOutput& out, const FibreStress* fibre = nullptr) {
   return hex8_detail::add_points(geo, u, 0, [&](int p, const Mat3& e, Mat3& s, Scalar& w, Mat6* c) {
     if (p > 0) {  // Gauss point p − 1: φ W_s
       if (!stab.response(e, s, w, c)) return false;
       hex8_detail::weigh(phi * geo.dvol[p - 1], s, w, c);
+      hex8_detail::add_fibre_stress(fibre, p - 1, geo.dvol[p - 1], s);
       return true;
     }
     // The two mean-strain terms V W(F̄) − φ V W_s(F̄) share F̄ and B: one point with

@@ -57,16 +57,13 @@ ActiveMoment::ActiveMoment(const HexMesh& mesh, Field field, BendingAxis axis) :
 }
 
 void ActiveMoment::add_element(Index e, const hex8::Geometry& geometry, const Mat83& u,
-                               const std::vector<Scalar>& moments, Vec24& force, Mat24* tangent) const {
+                               const std::vector<Scalar>& moments, Vec24& force) const {
   for (int q = 0; q < 8; ++q) {
     const std::size_t k = 8 * static_cast<std::size_t>(e) + q;
     const Scalar s = moments[station_of_[k]] * lever_[k] * geometry.dvol[q];  // σ_a dV
     const auto dz = geometry.grad(q).col(2);                                  // ∂N_a/∂Z
     const Vec3 fibre = Vec3::UnitZ() + u.transpose() * dz;                   // F e_Z
     for (int a = 0; a < 8; ++a) force.segment<3>(3 * a) += (s * dz[a]) * fibre;
-    if (!tangent) continue;
-    for (int a = 0; a < 8; ++a)
-      for (int b = 0; b < 8; ++b) tangent->block<3, 3>(3 * a, 3 * b).diagonal().array() += s * dz[a] * dz[b];
   }
 }
 

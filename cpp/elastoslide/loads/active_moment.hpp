@@ -15,7 +15,8 @@
 ///   f_a = ∫ σ_a (∂N_a/∂Z) F e_Z dV
 /// sum to zero and have zero moment about any point for any deformation (F S_a Fᵀ is
 /// symmetric): muscles move the body only through friction. The load stiffness is
-/// ∫ σ_a (∂N_a/∂Z)(∂N_b/∂Z) dV · 1 (symmetric, within the element).
+/// ∫ σ_a (∂N_a/∂Z)(∂N_b/∂Z) dV · 1 (symmetric, within the element): the geometric
+/// stiffness of S_a, which the element kernels add with their own (hex8_kernel.hpp).
 ///
 /// The body is taken as prismatic along Z: X̄ = ∫ X dV / V and I = ∫ (X − X̄)² dV / L (Y
 /// in place of X about the X axis),
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "elastoslide/element/hex8.hpp"
+#include "elastoslide/element/hex8_kernel.hpp"
 #include "elastoslide/loads/moment_field.hpp"
 #include "elastoslide/mesh/hex_mesh.hpp"
 
@@ -50,11 +52,20 @@ public:
   Scalar centroid() const { return centroid_; }            ///< X̄ (Ȳ about X) [m]
   Scalar second_moment() const { return second_moment_; }  ///< I (I_X about X) [m⁴]
 
-  /// Adds element e's active nodal forces f_a (24) and, if `tangent`, their stiffness,
-  /// for the moments `moments` at the stations; `geometry` is the element's, `u` its
-  /// nodal displacements.
+  /// σ_a at the Gauss points of element e for the moments `moments` at the stations [Pa]
+  /// (the element kernels add it to their stress: hex8_kernel.hpp's FibreStress).
+  void add_fibre_stress(Index e, const std::vector<Scalar>& moments, FibreStress& sigma) const {
+    for (int q = 0; q < 8; ++q) {
+      const std::size_t k = 8 * static_cast<std::size_t>(e) + q;
+      sigma[q] += moments[station_of_[k]] * lever_[k];
+    }
+  }
+  /// Adds element e's active nodal forces f_a (24) for the moments `moments` at the
+  /// stations; `geometry` is the element's, `u` its nodal displacements. (Newton's
+  /// evaluations take them, with their stiffness, from the element kernel instead:
+  /// add_fibre_stress().)
   void add_element(Index e, const hex8::Geometry& geometry, const Mat83& u, const std::vector<Scalar>& moments,
-                   Vec24& force, Mat24* tangent) const;
+                   Vec24& force) const;
 
 private:
   Field field_;

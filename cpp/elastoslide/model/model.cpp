@@ -71,8 +71,8 @@ void Model::check(const LoadState& loads) const {
 }
 
 // Calls fn(element) with element(e, ElementOutput) evaluating element e, the elastic
-// element plus the active moments' forces (in parallel, colour by colour, when fn hands
-// it to the assembler); returns the lowest-numbered inadmissible element, or −1.
+// element with the active moments' fibre stress (in parallel, colour by colour, when fn
+// hands it to the assembler); returns the lowest-numbered inadmissible element, or −1.
 template <class Law, class Fn>
 Index Model::for_each_element_result(const Law& law, const NodeArray& u, const LoadState& loads, Fn&& fn) const {
   const Law stab = law.with_constants(stabilization_constants(law.constants()));
@@ -80,15 +80,17 @@ Index Model::for_each_element_result(const Law& law, const NodeArray& u, const L
   std::atomic<Index> first_bad{none};
   auto element = [&](Index e, const ElementOutput& out) {
     const Mat83 ue = element_displacement(u, e);
+    FibreStress sigma{};
+    for (std::size_t k = 0; k < loads.active_moments.size(); ++k)
+      active_moments_[k].add_fibre_stress(e, loads.active_moments[k], sigma);
+    const FibreStress* fibre = loads.active_moments.empty() ? nullptr : &sigma;
     const bool good = technology_ == ElementTechnology::plain
-                          ? plain_element(law, geometry_[e], ue, out)
-                          : stabilized_element(law, stab, phi_[e], geometry_[e], ue, out);
+                          ? plain_element(law, geometry_[e], ue, out, fibre)
+                          : stabilized_element(law, stab, phi_[e], geometry_[e], ue, out, fibre);
     if (!good)
       for (Index seen = first_bad.load(std::memory_order_relaxed);
            e < seen && !first_bad.compare_exchange_weak(seen, e, std::memory_order_relaxed);) {
       }
-    for (std::size_t k = 0; k < loads.active_moments.size(); ++k)
-      active_moments_[k].add_element(e, geometry_[e], ue, loads.active_moments[k], out.force, out.tangent);
   };
   fn(element);
   const Index bad = first_bad.load();
@@ -187,7 +189,7 @@ void Model::active_forces(const NodeArray& displacement, const LoadState& loads,
     for (Index e = 0; e < mesh_.num_elements(); ++e) {
       Vec24 fe = Vec24::Zero();
       active_moments_[k].add_element(e, geometry_[e], element_displacement(displacement, e), loads.active_moments[k],
-                                     fe, nullptr);
+                                     fe);
       for (int a = 0; a < 8; ++a) f.row(mesh_.elements(e, a)) += fe.segment<3>(3 * a).transpose();
     }
 }
