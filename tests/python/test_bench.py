@@ -72,6 +72,7 @@ def test_assembly_and_cholmod(report):
         assert a["dofs"] > 0 and a["nonzeros"] > 0 and a["elements"] > 0
         assert [t["threads"] for t in a["timings"]] == [1, 2]
         assert all(positive(t["seconds"]) for t in a["timings"])
+        assert all(positive(t["residual_seconds"]) for t in a["timings"])
         # At least the tangent's own storage (a double and an index a nonzero).
         assert positive(a["peak_rss_mib"]) and a["peak_rss_mib"] > a["nonzeros"] * 12 / 2**20
     for c in cholmod:
