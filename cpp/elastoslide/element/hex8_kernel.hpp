@@ -70,10 +70,12 @@ struct ElementOutput {
 /// ∫ σ (∂N_a/∂Z) F e_Z dV and its load stiffness through the geometric term.
 using FibreStress = std::array<Scalar, 8>;
 
-/// Deformation gradient F = I + Σ_a u_a ⊗ ∇N_a from material gradients `grad` (8×3)
-/// and nodal displacements `u` (8×3).
-inline Mat3 deformation_gradient(const Mat83& grad, const Mat83& u) {
-  return Mat3::Identity() + u.transpose() * grad;
+/// F = I + H and the Green strain E = ½(H + Hᵀ + HᵀH) (not ½(FᵀF − I): no cancellation
+/// at small strain) from the displacement gradient H; false if det F ≤ 0.
+inline bool point_kinematics(const Mat3& h, Mat3& f, Mat3& e) {
+  f = Mat3::Identity() + h;
+  e = 0.5 * (h + h.transpose() + h.transpose() * h);
+  return f.determinant() > 0;
 }
 
 namespace hex8_detail {
@@ -123,14 +125,6 @@ inline void finish_tangent(const ElementOutput& out) {
   Mat24& k = *out.tangent;
   for (int j = 0; j < 24; ++j)
     for (int i = j + 1; i < 24; ++i) k(i, j) = k(j, i);
-}
-
-/// F = I + H and the Green strain E = ½(H + Hᵀ + HᵀH) (not ½(FᵀF − I): no cancellation
-/// at small strain) from the displacement gradient H; false if det F ≤ 0.
-inline bool point_kinematics(const Mat3& h, Mat3& f, Mat3& e) {
-  f = Mat3::Identity() + h;
-  e = 0.5 * (h + h.transpose() + h.transpose() * h);
-  return f.determinant() > 0;
 }
 
 /// Adds the energy, force and (if out.tangent) tangent of an element's points p ∈

@@ -204,10 +204,10 @@ void Model::element_strain_stress(const NodeArray& displacement,
       [&](const auto& law) {
         for (Index e = 0; e < ne; ++e) {
           const Mat3 h = element_displacement(displacement, e).transpose() * geometry_[e].mean_grad();
-          const Mat3 f = Mat3::Identity() + h;
+          Mat3 f, strain;
+          const bool admissible = point_kinematics(h, f, strain);
           const Scalar j = f.determinant();
-          require(j > 0, "element " + std::to_string(e) + " is inverted (det F = " + std::to_string(j) + ")");
-          const Mat3 strain = 0.5 * (h + h.transpose() + h.transpose() * h);
+          require(admissible, "element " + std::to_string(e) + " is inverted (det F = " + std::to_string(j) + ")");
           Mat3 s;
           Mat6 c;
           require(law.stress_tangent(strain, s, c), "element " + std::to_string(e) + " has an inadmissible strain");
