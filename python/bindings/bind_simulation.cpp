@@ -229,6 +229,8 @@ void define_simulation(py::module_& m) {
                                                st.energy.numerical,     st.energy.active_work};
              d["initial"] = std::vector<Scalar>{st.initial.kinetic, st.initial.strain};
              d["force_normal"] = st.force_normal;
+             d["forces"] = st.forces;
+             d["friction"] = st.friction;
              const TangentPoint& p = st.factored;
              d["factored_scalars"] =
                  std::vector<Scalar>{p.step_size, p.load_time, p.tangent_scale, p.velocity_scale, p.mass_scale};
@@ -264,6 +266,8 @@ void define_simulation(py::module_& m) {
             st.initial.kinetic = i[0];
             st.initial.strain = i[1];
             if (d.contains("force_normal")) st.force_normal = d["force_normal"].cast<std::vector<Scalar>>();
+            if (d.contains("forces")) st.forces = d["forces"].cast<VecX>();  // older checkpoints: evaluated afresh
+            if (d.contains("friction")) st.friction = d["friction"].cast<VecX>();
             if (d.contains("factored_scalars")) {  // older checkpoints hold no factored tangent
               const auto f = d["factored_scalars"].cast<std::vector<Scalar>>();
               if (f.size() != 5) throw InputError("the checkpoint's factored tangent point is malformed");

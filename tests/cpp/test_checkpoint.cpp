@@ -2,11 +2,13 @@
 // between advance() calls ends where the uninterrupted one does, after the same number
 // of factorizations (modified Newton's reused tangent is factored again on restore),
 // for the three Newmark-family schemes and both normal-pressure modes, and on friction
-// fields (the factored tangent's samples are part of the checkpoint).
+// fields (the factored tangent's samples are part of the checkpoint); HHT continues from the
+// run's own forces F_n, which the checkpoint holds.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "elastoslide/mesh/box_mesh.hpp"
 #include "elastoslide/model/simulation.hpp"
@@ -45,10 +47,6 @@ std::unique_ptr<Simulation> turning_beam(const Case& c, std::shared_ptr<const Fr
   loads.couple_programs = {std::make_shared<Sine>(3e-3, 0.05, 0.0)};
   SimulationOptions options;
   options.integrator = c.integrator;
-  // Newton to 1e-9: a restored state's HHT forces F_n are evaluated afresh, equal to the
-  // run's own to round-off, and the default 1e-6 leaves such a difference amplified by
-  // the sticking points to 5e-12 of the motion (against 1e-12 below).
-  options.newton.residual_tolerance = 1e-9;
   RoughPlane plane(1.0, 1e-4, c.pressure);
   if (field) plane.set_field(std::move(field));
   return std::make_unique<Simulation>(mesh, StVenantKirchhoff(ElasticConstants(1.7e8, 0.48, 1.7e3)),
@@ -136,4 +134,24 @@ TEST(Checkpoint, MalformedTangentPointIsRejected) {
   s.factored.u.resize(3);
   const auto other = turning_beam({"trapezoidal", trapezoidal(), NormalPressure::weight});
   EXPECT_THROW(other->restore(s), InputError);
+}
+
+TEST(Checkpoint, MalformedForcesAreRejected) {
+  const auto sim = turning_beam({"hht -0.3", hht(-0.3), NormalPressure::weight});
+  sim->initialize(nullptr, nullptr);
+  sim->advance(0.002);
+  const SimulationState good = sim->state();
+  ASSERT_EQ(good.forces.size(), good.u.size());
+  for (const bool wrong_size : {true, false}) {
+    SimulationState s = good;
+    if (wrong_size) s.friction.resize(3);
+    else s.forces[0] = NAN;
+    const auto other = turning_beam({"hht -0.3", hht(-0.3), NormalPressure::weight});
+    try {
+      other->restore(s);
+      ADD_FAILURE() << "no error for " << (wrong_size ? "a wrong size" : "a NaN");
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("forces are malformed"), std::string::npos) << e.what();
+    }
+  }
 }

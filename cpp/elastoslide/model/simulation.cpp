@@ -823,7 +823,8 @@ void Simulation::step_jacobian(SparseMatrix& jacobian, std::vector<Mat2>& dampin
 }
 
 SimulationState Simulation::state() const {
-  return {time_, controller_.next(), rotation_angle_, u_, v_, a_, drift_, energy_, initial_, last_normal_, factored_};
+  return {time_, controller_.next(), rotation_angle_, u_, v_, a_, drift_, energy_, initial_, last_normal_,
+          forces_, friction_, factored_};
 }
 
 void Simulation::restore(const SimulationState& s) {
@@ -883,6 +884,12 @@ void Simulation::restore(const SimulationState& s) {
   sample_friction_field(u_, loads, time_);  // the state's samples: a function of it
   if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the checkpoint's displacement inverts an element");
+  if (s.forces.size() > 0 || s.friction.size() > 0) {
+    require(s.forces.size() == n && s.friction.size() == n && s.forces.allFinite() && s.friction.allFinite(),
+            "the checkpoint's forces are malformed");
+    forces_ = s.forces;
+    friction_ = s.friction;
+  }
   accepted_normal_ = unilateral_normal_;
   if (reaction) update_reaction_normal(u_, a_, loads);  // for the next step, as accept() does
   f_ext_ = model_->external_forces(model_->displacement_from_free(u_, loads), loads);

@@ -126,6 +126,10 @@ struct SimulationState {
   /// N_a the state's friction forces were evaluated with ("reaction" mode: the reactions
   /// of the state before, the normal force lagging one step); optional in "weight" mode.
   std::vector<Scalar> force_normal;
+  /// F_n = f_int − f_ext − f_C and f_C at the state as the run evaluated them (free DOFs;
+  /// HHT steps from F_n); optional: without them they are evaluated afresh, equal to
+  /// round-off, which the sticking points amplify.
+  VecX forces, friction;
   TangentPoint factored;     ///< optional: without it the run continues to solver tolerance
 };
 
