@@ -20,6 +20,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -859,11 +860,12 @@ double relative_history_difference(const std::vector<T>& run, const std::vector<
 void workloads_section(Json& json, bool quick, int threads) {
   omp_set_num_threads(threads);
   json.begin_object("workloads");
+  std::ostringstream tolerance;  // as the value reads (std::to_string keeps 6 decimals)
+  tolerance << SimulationOptions{}.steps.tolerance;
   json.field("what", "the motions users run, each with the public defaults (SimulationOptions{}: " +
-                         std::string("Bossak rho_inf = 0.5, step tolerance ") +
-                         std::to_string(SimulationOptions{}.steps.tolerance) +
-                         " of the body size, no step cap) against a reference run of the same model with a "
-                         "100x tighter tolerance and Newton to 1e-12");
+                         std::string("Bossak rho_inf = 0.5, step tolerance ") + tolerance.str() +
+                         " of the body size, RMS over its mass, no step cap) against a reference run of the "
+                         "same model with a 100x tighter tolerance and Newton to 1e-12");
   json.field("criterion", "com_error: largest CoM distance from the reference's over the run (sampled every 0.01 s) "
                           "relative to the reference's largest CoM excursion; rotation_error: the same for the "
                           "body's rotation about Y (Kabsch fit of the nodes in the plane). Each must be <= 0.01 "

@@ -114,8 +114,8 @@ class Simulation:
             Largest step [s] (default: no cap). With ``adaptive=False``, the fixed step.
         tolerance : float
             Local error tolerance of the step control: the displacement error a step may
-            add, estimated after Zienkiewicz & Xie from the change of the acceleration, as
-            a fraction of the body's largest extent. Each step is sized to meet it (and
+            add, estimated after Zienkiewicz & Xie from the change of the acceleration, its
+            RMS over the body's mass, as a fraction of the body's largest extent. Each step is sized to meet it (and
             rejected and retried smaller if it does not); halving the tolerance makes the
             steps about 0.8 times as long. Steps are also halved on a Newton failure or an
             inverted element, and always land on the output times.

@@ -53,7 +53,10 @@ OneStep one_step(const IntegratorParameters& p, Scalar h) {
   fine->restore(start);
   coarse->advance(start.time + h);
   fine->advance(start.time + h);
-  const Scalar truth = (coarse->snapshot().displacement - fine->snapshot().displacement).cwiseAbs().maxCoeff();
+  // In the estimate's norm: the RMS over the body's mass.
+  const VecX difference = coarse->free_displacement() - fine->free_displacement();
+  VecX work;
+  const Scalar truth = mass_rms(coarse->mass(), coarse->model().total_mass(), difference, work);
   return {coarse->steps().back().error * size, truth};
 }
 

@@ -102,7 +102,8 @@ struct SpinUp {
   Scalar moment, friction_moment, inertia, angle, angular_momentum;
 };
 
-SpinUp spin_up(Scalar fraction_of_threshold, Scalar t_end, Index nz = 40) {
+SpinUp spin_up(Scalar fraction_of_threshold, Scalar t_end, Index nz = 40,
+              Scalar tolerance = StepControlOptions{}.tolerance) {
   const Scalar l = 0.1;
   const HexMesh mesh = make_beam_mesh(l, 0.005, 0.005, nz, 2, 2);
   const Scalar m = stiff.density * l * 0.005 * 0.005, threshold = 1.0 * m * g * l / 4;
@@ -112,6 +113,7 @@ SpinUp spin_up(Scalar fraction_of_threshold, Scalar t_end, Index nz = 40) {
   loads.couple_programs = {constant(fraction_of_threshold * threshold)};
   SimulationOptions options;
   options.steps.dt_max = 2e-3;
+  options.steps.tolerance = tolerance;
   Simulation sim(mesh, StVenantKirchhoff(stiff), ElementTechnology::stabilized,
                  FloorSpec{RoughPlane(1.0, 1e-4, NormalPressure::weight)}, loads, options);
   sim.initialize(nullptr, nullptr);
@@ -144,9 +146,12 @@ TEST(RotationThreshold, AboveItSpinsUpAtTheNetMomentOverInertia) {
 
 TEST(RotationThreshold, SpinRateConvergesInMesh) {
   // A global rate that does not depend on a small net drift: ω at 0.1 s of the 1.2 ×
-  // threshold spin-up on meshes 20, 40, 80 × 2 × 2.
-  const Scalar w1 = spin_up(1.2, 0.1, 20).angular_momentum, w2 = spin_up(1.2, 0.1, 40).angular_momentum,
-               w3 = spin_up(1.2, 0.1, 80).angular_momentum;
+  // threshold spin-up on meshes 20, 40, 80 × 2 × 2, at 1/50 of the default tolerance: the
+  // default's time error in L_Y (2e-7 kg m²/s) would mask the mesh's differences (5e-8, 1e-8).
+  const Scalar tolerance = StepControlOptions{}.tolerance / 50;
+  const Scalar w1 = spin_up(1.2, 0.1, 20, tolerance).angular_momentum,
+               w2 = spin_up(1.2, 0.1, 40, tolerance).angular_momentum,
+               w3 = spin_up(1.2, 0.1, 80, tolerance).angular_momentum;
   const Scalar d1 = std::abs(w2 - w1), d2 = std::abs(w3 - w2);
   std::cout << "[convergence mesh, spin-up] L_Y " << w1 << ", " << w2 << ", " << w3 << " kg m^2/s, observed order "
             << std::log2(d1 / d2) << "\n";

@@ -484,9 +484,11 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
 }
 
 Scalar Simulation::first_step() const {
-  // e = c h² Δa with Δa ~ |a₀|: h = sqrt(tolerance · size / (c |a₀|∞)), at most 1e-3 s
-  // (the controller grows it within a few steps). A start at rest takes 1e-5 s.
-  const Scalar a0 = a_.size() ? a_.cwiseAbs().maxCoeff() : 0;
+  // e = c h² Δa with Δa ~ a₀ (its RMS over the mass, as the estimate's):
+  // h = sqrt(tolerance · size / (c |a₀|)), at most 1e-3 s (the controller grows it within a
+  // few steps). A start at rest takes 1e-5 s.
+  VecX work;
+  const Scalar a0 = a_.size() ? mass_rms(mass_entries_, model_->total_mass(), a_, work) : 0;
   const Scalar c = std::max(std::abs(local_error_coefficient(options_.integrator)), Scalar(1e-3));
   return a0 > 0 ? std::min(std::sqrt(options_.steps.tolerance * size_ / (c * a0)), Scalar(1e-3)) : 1e-5;
 }
@@ -763,7 +765,8 @@ void Simulation::advance(Scalar t_end) {
     timings_.factorizations += report.factorizations;
     timings_.solves += report.iterations;
     if (solved) {
-      const Scalar ratio = local_displacement_error(options_.integrator, h, acc_, a_) / allowed;
+      const Scalar ratio = local_displacement_error(options_.integrator, h, acc_, a_, mass_entries_,
+                                                    model_->total_mass(), acceleration_change_, work_) / allowed;
       if (controller_.converged(h, ratio, planned)) {
         sample_friction_field(x_, step_loads_, time_ + h);  // for the next step; throws before the state moves
         accept(step_loads_);

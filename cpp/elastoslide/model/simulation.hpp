@@ -296,6 +296,7 @@ private:
   EvaluationBuffers buffers_;
   NodeArray u_full_;
   VecX x_, acc_, vel_, fric_, g_, work_, mid_u_, mid_v_;
+  VecX acceleration_change_;  // a_{n+1} − a_n of a step, for its error estimate
   NodeArray f_active_step_;  // active moments' forces at the step's end
   NewtonWorkspace newton_work_;
   NewtonReport report_;

@@ -17,8 +17,10 @@
 namespace elastoslide {
 
 struct StepControlOptions {
-  /// Displacement error a step may add, as a fraction of the body's size [-].
-  Scalar tolerance = 5e-6;
+  /// Displacement error a step may add, its RMS over the body's mass (local_error.hpp), as
+  /// a fraction of the body's size [-]. The default keeps the bench's workloads W1, W2 and
+  /// W4–W7 within 1 % of their references (README, "Workloads with the public defaults").
+  Scalar tolerance = 3.5e-6;
   Scalar dt_max = 0;       ///< largest step [s]; 0: no cap
   Scalar dt_min = 1e-10;   ///< a step cut below this is a SolverError [s]
   Scalar first_step = 0;   ///< the first adaptive step [s]; 0: from the initial acceleration (Simulation)
