@@ -9,9 +9,9 @@
 /// ρ∞ = ½; 0.106 for HHT α = −0.3).
 ///
 /// tests/cpp/test_local_error.cpp checks it against the true local error of a linear
-/// vibration (ratio 0.96–0.99, both O(h³)). Right after a change of the step size the
-/// α-shift still belongs to the old step, which the estimate does not see (an O(Δh h² a')
-/// term for α_m − α_f ≠ 0); the controller's growth limit keeps that small.
+/// vibration in the norm below (ratio 0.88–0.96, both O(h³)). Right after a change of the
+/// step size the α-shift still belongs to the old step, which the estimate does not see
+/// (an O(Δh h² a') term for α_m − α_f ≠ 0); the controller's growth limit keeps that small.
 ///
 /// The error of a step is this estimate's RMS over the body's mass, √(eᵀ M e / m) with the
 /// consistent mass M and the body's mass m (the L² norm of the error field per unit mass,
