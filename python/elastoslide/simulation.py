@@ -115,10 +115,10 @@ class Simulation:
         tolerance : float
             Local error tolerance of the step control: the displacement error a step may
             add, estimated after Zienkiewicz & Xie from the change of the acceleration, its
-            RMS over the body's mass, as a fraction of the body's largest extent. Each step is sized to meet it (and
-            rejected and retried smaller if it does not); halving the tolerance makes the
-            steps about 0.8 times as long. Steps are also halved on a Newton failure or an
-            inverted element, and always land on the output times.
+            RMS over the body's mass, as a fraction of the body's largest extent. Each step
+            is sized to meet it (and rejected and retried smaller if it does not); halving
+            the tolerance makes the steps about 0.8 times as long. Steps are also halved on
+            a Newton failure or an inverted element, and always land on the output times.
         output_interval : float, optional
             Time between outputs [s] (default: t_end / 200).
         initial_velocity : array_like, shape (3,) or (N, 3), optional

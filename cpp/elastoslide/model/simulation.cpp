@@ -887,6 +887,8 @@ void Simulation::restore(const SimulationState& s) {
   sample_friction_field(u_, loads, time_);  // the state's samples: a function of it
   if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the checkpoint's displacement inverts an element");
+  // The evaluation above is still needed (admissibility, N_a, the contact damping); the
+  // run's own F_n and f_C, where held, replace its forces so that HHT continues exactly.
   if (s.forces.size() > 0 || s.friction.size() > 0) {
     require(s.forces.size() == n && s.friction.size() == n && s.forces.allFinite() && s.friction.allFinite(),
             "the checkpoint's forces are malformed");
