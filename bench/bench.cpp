@@ -815,18 +815,16 @@ WorkloadRun run_workload(const workloads::Workload& w, const SimulationOptions& 
                  FloorSpec{w.floor}, w.loads, options);
   const auto start = Clock::now();
   sim.initialize(nullptr, nullptr);
-  auto sample = [&] {
-    const Snapshot s = sim.snapshot();
+  auto sample = [&](const Snapshot& s) {
     out.com.push_back(s.com);
     out.rotation.push_back(s.rotation);
   };
-  sample();
+  sample(sim.snapshot());
   try {
+    // As Simulation.run() outputs (Simulation::advance_to_output).
     const int samples = static_cast<int>(std::lround(w.t_end / sample_interval));
-    for (int k = 1; k <= samples; ++k) {
-      sim.advance(std::min(k * sample_interval, w.t_end));
-      sample();
-    }
+    for (int k = 1; k <= samples; ++k)
+      sample(sim.advance_to_output(std::min(k * sample_interval, w.t_end), sample_interval, w.t_end));
   } catch (const std::exception& e) {
     out.failure = e.what();
   }

@@ -1,5 +1,7 @@
 // Bindings of cpp/elastoslide/contact, time and model/simulation.
 #include <array>
+#include <cmath>
+#include <string>
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
@@ -53,6 +55,17 @@ public:
 private:
   bool anisotropic_;
 };
+
+/// An energy account as the checkpoint stores it: (kinetic, strain, external work,
+/// friction dissipation, numerical, active work).
+std::vector<Scalar> energy_list(const Energies& e) {
+  return {e.kinetic, e.strain, e.external_work, e.friction_dissipation, e.numerical, e.active_work};
+}
+
+Energies energies_from(const std::vector<Scalar>& e, const char* what) {
+  if (e.size() != 6) throw InputError(std::string("the checkpoint's ") + what + " is malformed");
+  return {e[0], e[1], e[2], e[3], e[4], e[5]};
+}
 
 py::dict snapshot_dict(const Snapshot& s) {
   py::dict d;
@@ -212,7 +225,23 @@ void define_simulation(py::module_& m) {
           py::arg("displacement") = py::none(), py::arg("velocity") = py::none())
       .def("advance", &Simulation::advance, py::arg("t_end"), py::call_guard<py::gil_scoped_release>(),
            "Steps to t_end exactly (SolverError if the step falls below dt_min).")
+      .def(
+          "advance_to_output",
+          [](Simulation& sim, Scalar t, Scalar interval, Scalar end) {
+            Snapshot s;
+            {
+              py::gil_scoped_release release;
+              s = sim.advance_to_output(t, interval, end);
+            }
+            return snapshot_dict(s);
+          },
+          py::arg("t"), py::arg("interval"), py::arg("end"),
+          "Moves to output time t of a series interval apart (landing on it unless the step is longer "
+          "than the interval; then interpolated within the step), never past end; returns the snapshot at t.")
       .def("snapshot", [](const Simulation& sim) { return snapshot_dict(sim.snapshot()); })
+      .def(
+          "snapshot_at", [](const Simulation& sim, Scalar t) { return snapshot_dict(sim.snapshot_at(t)); },
+          py::arg("t"), "The state at t within the last step, interpolated (ValueError outside it).")
       .def("state",
            [](const Simulation& sim) {
              const SimulationState st = sim.state();
@@ -224,9 +253,7 @@ void define_simulation(py::module_& m) {
              d["v"] = st.v;
              d["a"] = st.a;
              d["drift"] = st.drift;
-             d["energy"] = std::vector<Scalar>{st.energy.kinetic,     st.energy.strain,
-                                               st.energy.external_work, st.energy.friction_dissipation,
-                                               st.energy.numerical,     st.energy.active_work};
+             d["energy"] = energy_list(st.energy);
              d["initial"] = std::vector<Scalar>{st.initial.kinetic, st.initial.strain};
              d["force_normal"] = st.force_normal;
              d["forces"] = st.forces;
@@ -244,6 +271,14 @@ void define_simulation(py::module_& m) {
              for (const FrictionCoefficients& c : p.field_coefficients)
                field.insert(field.end(), {c.forward, c.backward, c.lateral});
              d["factored_friction_field"] = field;
+             const StepStart& q = st.previous;  // empty before the first step
+             d["previous_time"] = q.time;
+             d["previous_u"] = q.u;
+             d["previous_v"] = q.v;
+             d["previous_friction"] = q.friction;
+             d["previous_normal"] = q.normal;
+             d["previous_energy"] = energy_list(q.energy);
+             d["previous_rotation"] = q.rotation;
              return d;
            },
            "The checkpoint state (free-DOF vectors, time, step size, energy account, and where the "
@@ -259,10 +294,9 @@ void define_simulation(py::module_& m) {
             st.v = d["v"].cast<VecX>();
             st.a = d["a"].cast<VecX>();
             st.drift = d["drift"].cast<VecX>();
-            const auto e = d["energy"].cast<std::vector<Scalar>>();
+            st.energy = energies_from(d["energy"].cast<std::vector<Scalar>>(), "energy account");
             const auto i = d["initial"].cast<std::vector<Scalar>>();
-            if (e.size() != 6 || i.size() != 2) throw InputError("the checkpoint's energy account is malformed");
-            st.energy = {e[0], e[1], e[2], e[3], e[4], e[5]};
+            if (i.size() != 2) throw InputError("the checkpoint's energy account is malformed");
             st.initial.kinetic = i[0];
             st.initial.strain = i[1];
             if (d.contains("force_normal")) st.force_normal = d["force_normal"].cast<std::vector<Scalar>>();
@@ -291,6 +325,16 @@ void define_simulation(py::module_& m) {
                 for (std::size_t k = 0; k < field.size(); k += 3)
                   p.field_coefficients.push_back({field[k], field[k + 1], field[k + 2]});
               }
+            }
+            if (d.contains("previous_u")) {  // older checkpoints: no step start
+              StepStart& q = st.previous;
+              q.time = d["previous_time"].cast<Scalar>();
+              q.u = d["previous_u"].cast<VecX>();
+              q.v = d["previous_v"].cast<VecX>();
+              q.friction = d["previous_friction"].cast<VecX>();
+              q.normal = d["previous_normal"].cast<std::vector<Scalar>>();
+              q.energy = energies_from(d["previous_energy"].cast<std::vector<Scalar>>(), "step start");
+              q.rotation = d["previous_rotation"].cast<Scalar>();
             }
             sim.restore(st);
           },

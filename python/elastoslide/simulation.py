@@ -118,9 +118,13 @@ class Simulation:
             RMS over the body's mass, as a fraction of the body's largest extent. Each step
             is sized to meet it (and rejected and retried smaller if it does not); halving
             the tolerance makes the steps about 0.8 times as long. Steps are also halved on
-            a Newton failure or an inverted element, and always land on the output times.
+            a Newton failure or an inverted element, and land on the loads' kinks, on t_end
+            and on the output times (see output_interval).
         output_interval : float, optional
-            Time between outputs [s] (default: t_end / 200).
+            Time between outputs [s] (default: t_end / 200). Outputs are at these times
+            exactly: the steps land on them while the steps are shorter than the interval;
+            denser outputs are interpolated within the step that covers them (cubic Hermite
+            in the displacements, O(Δt⁴)), so that they do not cap the step.
         initial_velocity : array_like, shape (3,) or (N, 3), optional
             Uniform or per-node initial velocity [m/s] (zero by default).
         initial_displacement : array_like, shape (N, 3), optional
@@ -192,22 +196,25 @@ class Simulation:
         if resume is not None:
             checkpoint, stored = Results.load_checkpoint(resume)
             check_resume(resume, stored, spec)
-            if not t_end > float(checkpoint["time"]) + 1e-12:
+            # The checkpoint is the state of the step that covered its output (older files:
+            # the output's own state).
+            resumed_at = float(checkpoint.get("output_time", checkpoint["time"]))
+            if not t_end > resumed_at + 1e-12:
                 raise ValueError(f"t_end = {t_end!r} s is not after the checkpoint of {resume} at "
-                                 f"t = {float(checkpoint['time'])!r} s: nothing to resume")
+                                 f"t = {resumed_at!r} s: nothing to resume")
             sim.restore(checkpoint)
-        start = sim.time
+        start = resumed_at if resume is not None else sim.time
 
         count = int(math.ceil(t_end / output_interval - 1e-9))
         times = [t for t in (min(t_end, (k + 1) * output_interval) for k in range(count)) if t > start + 1e-12]
-        snapshots = [sim.snapshot()]
+        snapshots = [sim.snapshot_at(start)]
         writer = None
         if out is not None:
             from .results import ResultsWriter
 
             writer = ResultsWriter(out, mesh.nodes, mesh.elements, sim.contact_nodes, spec)
             writer.append(snapshots[0])
-            writer.checkpoint(sim.state())
+            writer.checkpoint(dict(sim.state(), output_time=start))
         bar = None
         if progress:
             from tqdm import tqdm
@@ -216,11 +223,10 @@ class Simulation:
         interrupted, failure = False, None
         try:
             for t in times:
-                sim.advance(t)
-                snapshots.append(sim.snapshot())
+                snapshots.append(sim.advance_to_output(t, output_interval, t_end))
                 if writer:
                     writer.append(snapshots[-1])
-                    writer.checkpoint(sim.state())
+                    writer.checkpoint(dict(sim.state(), output_time=t))
                 if bar:
                     bar.update(1)
         except KeyboardInterrupt:

@@ -60,12 +60,13 @@ def test_weight_bends_a_clamped_cantilever_by_beam_theory():
 
 def test_nodal_force_follows_its_program():
     # A ramp factor t/T on a floating body: F_total t/T = m a, so the CoM moves by
-    # F_total t³/(6 m T) (1e-4: the trapezoidal rule's O(Δt²) error on a cubic at Δt = T/100).
+    # F_total t³/(6 m T) (1e-4: Bossak's O(Δt²) error on a cubic at Δt = T/200 is 3.3e-5,
+    # 1.3e-4 at T/100).
     body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(10, 1, 1))
     ramp = es.programs.PiecewiseLinear([0.0, 0.02], [0.0, 1.0])
     force = np.array([0.0, 0.0, 1e-3])
     res = es.Simulation(body, MATERIAL, None, [es.NodalForce("head", force, factor=ramp)], gravity=0.0).run(
-        t_end=0.02, dt=2e-4)
+        t_end=0.02, dt=1e-4)
     mass = RHO * 0.1 * 0.005**2
     total = len(body.node_set("head")) * force[2]
     assert res.com[-1, 2] - res.com[0, 2] == pytest.approx(total * 0.02**3 / (6 * mass * 0.02), rel=1e-4)

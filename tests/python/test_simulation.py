@@ -135,7 +135,7 @@ def test_results_say_where_the_time_went():
     sim = es.Simulation(body, es.StVenantKirchhoff(young=1.7e8, poisson=0.48, density=1.7e3),
                         es.RoughPlane(mu=1.0), [es.EndTorque("tail", 1.2e-3)], integrator="hht", alpha=-0.3)
     start = time.perf_counter()
-    res = sim.run(t_end=0.02, dt=1e-3)
+    res = sim.run(t_end=0.02, dt=1e-3, output_interval=0.005)  # few outputs: the steps are the time
     wall = time.perf_counter() - start
     t = res.timings
     parts = t["assembly_seconds"] + t["factorization_seconds"] + t["solve_seconds"]

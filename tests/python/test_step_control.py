@@ -1,6 +1,6 @@
 """The step control with the public defaults on the motions users run: the error falls with
-the tolerance as its order predicts, the spin (W2) agrees with its reference, and the soft
-gait (W5) completes."""
+the tolerance as its order predicts, the spin (W2) agrees with its reference, the soft
+gait (W5) completes, and outputs denser than the steps take none of their own."""
 
 import math
 
@@ -58,3 +58,20 @@ def test_soft_gait_completes_with_the_defaults():
     res = sim.run(0.2)
     assert res.time[-1] == pytest.approx(0.2) and not res.interrupted
     assert res.energy["active_work"][-1] > 0
+
+
+def test_outputs_denser_than_the_steps_are_interpolated_and_cost_no_steps():
+    # B1 (end couples -/+2e-3 sin(2πt/0.5)) on 20x1x1 for 0.2 s. Outputs every 1 ms fall
+    # inside steps of several ms: they are interpolated there (Simulation.snapshot_at), so
+    # the steps are those of a run with its only output at the end, bit for bit, and so is
+    # the end state; landing on each output would take at least 200 steps.
+    couple = es.programs.Sine(amplitude=2e-3, period=0.5)
+    sim = es.Simulation(es.Beam(length=L, width=B, height=B, divisions=(20, 1, 1)), es.StVenantKirchhoff(**PAPER),
+                        es.RoughPlane(mu=1.0), [es.EndTorque("tail", es.programs.Sine(amplitude=-2e-3, period=0.5)),
+                                                es.EndTorque("head", couple)])
+    fine, single = sim.run(0.2, output_interval=1e-3), sim.run(0.2, output_interval=0.2)
+    np.testing.assert_allclose(fine.time, np.arange(201) * 1e-3, rtol=0, atol=1e-15)
+    assert len(fine.step_dt) < 100
+    np.testing.assert_array_equal(fine.step_dt, single.step_dt)
+    np.testing.assert_array_equal(fine.com[-1], single.com[-1])
+    np.testing.assert_array_equal(fine.energy["friction_dissipation"][-1], single.energy["friction_dissipation"][-1])

@@ -684,6 +684,13 @@ bool Simulation::incremental_step(Scalar h, NewtonReport& report) {
 }
 
 void Simulation::accept(const LoadState& loads) {
+  previous_.time = time_;
+  previous_.u = u_;
+  previous_.v = v_;
+  previous_.friction = friction_;
+  state_normals(previous_.normal);
+  previous_.energy = energy_;
+  previous_.rotation = rotation_angle_;
   const VecX &u = x_, &friction = fric_;
   if (options_.integrator.scheme == TimeScheme::incremental) std::swap(drift_, drift_step_);
   model_->displacement_from_free(u, loads, u_full_);
@@ -731,7 +738,21 @@ void Simulation::accept(const LoadState& loads) {
                       (energy_.kinetic + energy_.strain - initial_.kinetic - initial_.strain);
 }
 
-void Simulation::advance(Scalar t_end) {
+void Simulation::advance(Scalar t_end) { step_until(t_end, false, t_end); }
+
+void Simulation::advance_over(Scalar t, Scalar end) { step_until(std::min(t, end), true, end); }
+
+Snapshot Simulation::advance_to_output(Scalar t, Scalar interval, Scalar end) {
+  require(std::isfinite(interval) && interval > 0, "the output interval must be a positive time [s]");
+  if (time_ < t && controller_.next() <= interval) {
+    advance(std::min(t, end));
+    return snapshot();
+  }
+  advance_over(t, end);
+  return snapshot_at(std::min(t, end));
+}
+
+void Simulation::step_until(Scalar t_end, bool over, Scalar end) {
   require(std::isfinite(t_end), "the end time must be finite");
   if (u_.size() == 0 && model_->dofs().num_free() > 0) initialize(nullptr, nullptr);
   const auto start = Clock::now();
@@ -742,7 +763,7 @@ void Simulation::advance(Scalar t_end) {
     const Scalar planned = controller_.next();
     // Adaptive steps land on the loads' kinks too (TimeProgram::next_kink); fixed ones
     // are the user's.
-    const Scalar target = options_.steps.adaptive ? std::min(t_end, next_load_kink(time_ + 1e-9 * planned)) : t_end;
+    const Scalar target = options_.steps.adaptive ? std::min(end, next_load_kink(time_ + 1e-9 * planned)) : end;
     const Scalar remaining = target - time_;
     Scalar h = std::min(planned, remaining);
     // Land on the target: take a remainder within round-off of one step whole, and split
@@ -791,7 +812,7 @@ void Simulation::advance(Scalar t_end) {
                         time_, report.residual_norms);
     }
   }
-  time_ = std::max(time_, t_end);
+  if (!over || t_end == end) time_ = std::max(time_, t_end);
   timings_.total_seconds += seconds_since(start);
 }
 
@@ -827,7 +848,7 @@ void Simulation::step_jacobian(SparseMatrix& jacobian, std::vector<Mat2>& dampin
 
 SimulationState Simulation::state() const {
   return {time_, controller_.next(), rotation_angle_, u_, v_, a_, drift_, energy_, initial_, last_normal_,
-          forces_, friction_, factored_};
+          forces_, friction_, factored_, previous_};
 }
 
 void Simulation::restore(const SimulationState& s) {
@@ -901,15 +922,68 @@ void Simulation::restore(const SimulationState& s) {
   f_active_ = model_->active_forces(model_->displacement_from_free(u_, loads), loads);
   energy_ = s.energy;
   initial_ = s.initial;
+  const StepStart& q = s.previous;
+  if (q.u.size() > 0) {
+    require(q.u.size() == n && q.v.size() == n && q.friction.size() == n &&
+                q.normal.size() == (contact_ ? contact_->nodes().size() : 0) && std::isfinite(q.time) &&
+                q.time < s.time && q.u.allFinite() && q.v.allFinite() && q.friction.allFinite(),
+            "the checkpoint's step start is malformed");
+  }
+  previous_ = q;
   timings_ = RunTimings{};
 }
 
+void Simulation::state_normals(std::vector<Scalar>& out) const {
+  const std::size_t nc = contact_ ? contact_->nodes().size() : 0;
+  const std::vector<Scalar>& from = !accepted_normal_.empty() ? accepted_normal_ : last_normal_;
+  out.assign(nc, 0.0);
+  if (from.size() == nc) std::copy(from.begin(), from.end(), out.begin());
+}
+
 Snapshot Simulation::snapshot() const {
+  std::vector<Scalar> normal;
+  state_normals(normal);
+  return snapshot_of(time_, u_, v_, friction_, normal, energy_, rotation_angle_);
+}
+
+Snapshot Simulation::snapshot_at(Scalar t) const {
+  const Scalar slack = 1e-12 * std::max(Scalar(1), std::abs(time_));
+  if (std::abs(t - time_) <= slack) {
+    Snapshot s = snapshot();
+    s.time = t;
+    return s;
+  }
+  const StepStart& p = previous_;
+  require(std::isfinite(t) && p.u.size() > 0 && t >= p.time - slack && t <= time_,
+          "snapshot_at(" + seconds(t) + " s): outside the last step" +
+              (p.u.size() > 0 ? ", [" + seconds(p.time) + ", " + seconds(time_) + "] s" : " (none taken since the start or restore)"));
+  // Cubic Hermite on [t0, t1] in θ = (t − t0)/h: u(θ) = h00 u0 + h10 h v0 + h01 u1 + h11 h v1.
+  const Scalar h = time_ - p.time, th = std::clamp((t - p.time) / h, Scalar(0), Scalar(1));
+  const Scalar t2 = th * th, t3 = t2 * th;
+  const Scalar h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + th, h01 = 3 * t2 - 2 * t3, h11 = t3 - t2;
+  const Scalar d00 = 6 * (t2 - th), d10 = 3 * t2 - 4 * th + 1, d11 = 3 * t2 - 2 * th;  // d/dθ; d01 = −d00
+  const VecX u = h00 * p.u + (h10 * h) * p.v + h01 * u_ + (h11 * h) * v_;
+  const VecX v = (d00 / h) * (p.u - u_) + d10 * p.v + d11 * v_;
+  const VecX friction = (1 - th) * p.friction + th * friction_;
+  std::vector<Scalar> normal;
+  state_normals(normal);
+  for (std::size_t c = 0; c < normal.size(); ++c) normal[c] = (1 - th) * p.normal[c] + th * normal[c];
+  const auto blend = [th](Scalar a, Scalar b) { return (1 - th) * a + th * b; };
+  const Energies& e0 = p.energy;
+  const Energies energy{blend(e0.kinetic, energy_.kinetic), blend(e0.strain, energy_.strain),
+                        blend(e0.external_work, energy_.external_work),
+                        blend(e0.friction_dissipation, energy_.friction_dissipation),
+                        blend(e0.numerical, energy_.numerical), blend(e0.active_work, energy_.active_work)};
+  return snapshot_of(t, u, v, friction, normal, energy, blend(p.rotation, rotation_angle_));
+}
+
+Snapshot Simulation::snapshot_of(Scalar time, const VecX& u, const VecX& v, const VecX& friction,
+                                 const std::vector<Scalar>& normal, const Energies& energy, Scalar rotation) const {
   Snapshot s;
   const LoadState none;
-  s.time = time_;
-  s.displacement = model_->displacement_from_free(u_, none);
-  s.velocity = model_->displacement_from_free(v_, none);
+  s.time = time;
+  s.displacement = model_->displacement_from_free(u, none);
+  s.velocity = model_->displacement_from_free(v, none);
   const VecX& m = model_->nodal_masses();
   const Scalar total = model_->total_mass();
   const NodeArray x = model_->mesh().nodes + s.displacement;
@@ -918,8 +992,8 @@ Snapshot Simulation::snapshot() const {
   const NodeArray p = model_->mass_times(s.velocity);
   s.angular_momentum.setZero();
   for (Index a = 0; a < x.rows(); ++a) s.angular_momentum += (x.row(a).transpose() - s.com).cross(p.row(a).transpose());
-  s.energy = energy_;
-  s.rotation = rotation_angle_;
+  s.energy = energy;
+  s.rotation = rotation;
   if (contact_) {
     const std::size_t nc = contact_->nodes().size();
     s.sliding_velocity.resize(nc, 2);
@@ -929,14 +1003,14 @@ Snapshot Simulation::snapshot() const {
     s.gap.resize(nc);
     s.contact_state.resize(nc);
     for (std::size_t c = 0; c < nc; ++c) {
-      const Vec2 vc = contact_velocity(v_, c);
+      const Vec2 vc = contact_velocity(v, c);
       const Index n = contact_->nodes()[c];
       s.gap[c] = model_->mesh().nodes(n, 1) + s.displacement(n, 1);
       s.contact_state[c] = static_cast<int>(contact_state(*plane_, s.gap[c], vc));
       s.sliding_velocity.row(c) = vc.transpose();
       const auto& eq = contact_equations_[c];
-      for (int i = 0; i < 2; ++i) s.friction_traction(c, i) = eq[i] >= 0 ? friction_[eq[i]] / contact_->areas()[c] : 0.0;
-      s.normal_force[c] = !accepted_normal_.empty() ? accepted_normal_[c] : last_normal_.empty() ? 0.0 : last_normal_[c];
+      for (int i = 0; i < 2; ++i) s.friction_traction(c, i) = eq[i] >= 0 ? friction[eq[i]] / contact_->areas()[c] : 0.0;
+      s.normal_force[c] = normal[c];
       s.normal_pressure[c] = s.normal_force[c] / contact_->areas()[c];
     }
   }

@@ -9,7 +9,7 @@
 ///
 /// The simulation owns the state (t, u, v, a), the step control, the energy account
 /// and the per-step records; it never prints. advance() moves to a requested time
-/// exactly, so output times are hit.
+/// exactly; advance_over() and snapshot_at() serve output times inside a step.
 
 #include <array>
 #include <functional>
@@ -117,6 +117,16 @@ struct TangentPoint {
   std::vector<FrictionCoefficients> field_coefficients;  ///< the friction field's samples then (empty: no field)
 };
 
+/// The solved state the last step started from, kept for output within the step
+/// (Simulation::snapshot_at).
+struct StepStart {
+  Scalar time = 0;
+  VecX u, v, friction;          ///< free DOFs (u empty: no step taken)
+  std::vector<Scalar> normal;   ///< N_a as Snapshot::normal_force reads them
+  Energies energy;
+  Scalar rotation = 0;          ///< Snapshot::rotation
+};
+
 /// Everything a run needs to continue exactly where it stopped (a checkpoint).
 struct SimulationState {
   Scalar time = 0, step_size = 0;
@@ -131,6 +141,7 @@ struct SimulationState {
   /// round-off, which the sticking points amplify.
   VecX forces, friction;
   TangentPoint factored;     ///< optional: without it the run continues to solver tolerance
+  StepStart previous;        ///< optional: without it snapshot_at() serves the state's time only
 };
 
 /// One accepted step.
@@ -161,8 +172,29 @@ public:
   /// Newton's failure, with its residual history) when the step falls below dt_min; the
   /// state stays at the last accepted step.
   void advance(Scalar t_end);
+  /// Steps until t is reached or passed, the steps sized by the controller alone (they
+  /// still end on the loads' kinks, and on `end`, never passed: the run's end), so that
+  /// snapshot_at(t) interpolates within the last one: output times then cost no steps of
+  /// their own. Errors as advance().
+  void advance_over(Scalar t, Scalar end = INFINITY);
+
+  /// Moves to the output time t of a series `interval` apart, never past `end` (the
+  /// run's end), and returns the state there. While the controller's step is no longer
+  /// than the interval it lands on t (advance(t)): an output shortens at most one step.
+  /// Outputs closer together than the step are served by snapshot_at() within the step
+  /// that covers them (advance_over(t, end)), so that they do not cap the step: B1 on
+  /// 160×8×8 for 0.05 s with run()'s default 200 outputs took 200 steps of 0.25 ms
+  /// instead of 17 (README, "Outputs and the step").
+  Snapshot advance_to_output(Scalar t, Scalar interval, Scalar end);
 
   Snapshot snapshot() const;
+  /// The state at t within the last step, [start, time()] (InputError outside it):
+  /// displacements by the cubic Hermite interpolant of the step's end displacements and
+  /// velocities (O(h⁴), inside the step's own error O(h³)), velocities by its derivative,
+  /// and the friction and normal forces, the energy account and the rotation linearly;
+  /// the derived quantities (CoM, contact state, ...) from those. At time() it is
+  /// snapshot().
+  Snapshot snapshot_at(Scalar t) const;
   Scalar time() const { return time_; }
   /// The step the controller would take next [s].
   Scalar step_size() const { return controller_.next(); }
@@ -218,6 +250,13 @@ private:
   bool incremental_step(Scalar h, NewtonReport& report);
   /// Moves to the candidate step-end state and books the step's energies.
   void accept(const LoadState& loads);
+  /// Steps to t_end, landing on it, or (`over`) to t_end or past it, landing on `end`.
+  void step_until(Scalar t_end, bool over, Scalar end);
+  /// The Snapshot of a state (free DOFs u, v, friction f_C, normal forces N_a).
+  Snapshot snapshot_of(Scalar time, const VecX& u, const VecX& v, const VecX& friction,
+                       const std::vector<Scalar>& normal, const Energies& energy, Scalar rotation) const;
+  /// N_a of the current state into `out`, as Snapshot::normal_force reports them.
+  void state_normals(std::vector<Scalar>& out) const;
   /// The first step when none is set: the step whose error estimate with the initial
   /// acceleration changing by its own size would be the allowed error [s].
   Scalar first_step() const;
@@ -285,6 +324,7 @@ private:
   Scalar strain_energy_ = 0;
   Scalar rotation_angle_ = 0;  // Snapshot::rotation
   Energies energy_, initial_;
+  StepStart previous_;  // the state the last step started from (snapshot_at)
   std::vector<StepRecord> steps_;
   RunTimings timings_;
   TangentPoint factored_;  // of the factorization solver_ holds, for reuse (step_size 0: none)
