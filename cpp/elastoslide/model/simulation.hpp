@@ -9,7 +9,8 @@
 ///
 /// The simulation owns the state (t, u, v, a), the step control, the energy account
 /// and the per-step records; it never prints. advance() moves to a requested time
-/// exactly; advance_over() and snapshot_at() serve output times inside a step.
+/// exactly; advance_over() and snapshot_at() serve output times inside a step, and
+/// advance_to_output() chooses between the two for a series of outputs.
 
 #include <array>
 #include <functional>
