@@ -185,7 +185,7 @@ public:
   /// Outputs closer together than the step are served by snapshot_at() within the step
   /// that covers them (advance_over(t, end)), so that they do not cap the step: B1 on
   /// 160×8×8 for 0.05 s with run()'s default 200 outputs took 200 steps of 0.25 ms
-  /// instead of 17 (README, "Outputs and the step").
+  /// instead of the 11 its error allows (README, "Outputs and the step").
   Snapshot advance_to_output(Scalar t, Scalar interval, Scalar end);
 
   Snapshot snapshot() const;
