@@ -393,11 +393,13 @@ void Simulation::add_mass(SparseMatrix& tangent, Scalar scale) const {
 }
 
 void Simulation::factor_mass_and_set_acceleration() {
-  // M a₀ = −G₀ (the bilateral constraint's rows are not part of the free system).
-  const auto mass_solver = make_linear_solver(LinearSolverKind::cholmod);
-  mass_solver->factorize(mass_);
+  // M a₀ = −G₀ (the bilateral constraint's rows are not part of the free system). The
+  // mass has the tangent's pattern, so the step solver's symbolic analysis serves it too
+  // (at 160×8×8 the analysis costs as much as a factorization); the caller marks the held
+  // factor as no step's (factored_.step_size = 0).
+  solver_->factorize(mass_);
   a_.resize(u_.size());
-  mass_solver->solve(-forces_, a_);
+  solver_->solve(-forces_, a_);
 }
 
 void Simulation::initialize(const NodeArray* displacement, const NodeArray* velocity) {
@@ -416,7 +418,8 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
     const Model preload(model_->mesh(), model_->material(), model_->technology(), pinned, model_->couples(),
                         model_->nodal_loads(), model_->active_moments());
     StaticOptions statics;
-    statics.steps = 2;
+    statics.steps = 1;  // the weight alone strains little (ρgh/E = 8e-4 at E = 1e5 Pa): one load step, halved if it fails
+    statics.newton.reuse_factorization = true;  // nearly linear: one factorization serves every correction
     statics.linear_solver = options_.linear_solver;
     const StaticResult r = solve_static(preload, loads_at(0), statics);
     if (!r.completed) throw SolverError("the static preload under the weight failed: " + r.failure, 0.0);
