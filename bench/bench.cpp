@@ -797,7 +797,8 @@ void section_refinement_section(Json& json, int threads) {
 // 6. Workloads: the motions users run, with the public defaults (workloads.hpp)
 
 struct WorkloadRun {
-  double wall_seconds = 0;
+  double wall_seconds = 0;        // initialize() and the steps
+  double initialize_seconds = 0;  // the gravity preload and a₀, before the first step
   std::size_t steps = 0;
   long long iterations = 0, factorizations = 0, rejections = 0;
   double min_step = 0, max_step = 0;
@@ -815,6 +816,7 @@ WorkloadRun run_workload(const workloads::Workload& w, const SimulationOptions& 
                  FloorSpec{w.floor}, w.loads, options);
   const auto start = Clock::now();
   sim.initialize(nullptr, nullptr);
+  out.initialize_seconds = seconds_since(start);
   auto sample = [&](const Snapshot& s) {
     out.com.push_back(s.com);
     out.rotation.push_back(s.rotation);
@@ -894,7 +896,9 @@ void workloads_section(Json& json, bool quick, int threads) {
     json.field("factorizations", run.factorizations).field("rejections", run.rejections);
     json.field("iterations_per_step", double(run.iterations) / std::max<std::size_t>(run.steps, 1));
     json.field("min_step", run.min_step).field("max_step", run.max_step);
-    json.field("seconds_per_step", run.wall_seconds / std::max<std::size_t>(run.steps, 1));
+    json.field("initialize_seconds", run.initialize_seconds);
+    json.field("seconds_per_step",
+               (run.wall_seconds - run.initialize_seconds) / std::max<std::size_t>(run.steps, 1));
     json.field("com_error", com_error).field("rotation_error", rotation_error);
     json.field("peak_rss_mib", run.peak_rss_mib);
     json.field("within_1_percent", !(com_error > 0.01) && !(rotation_error > 0.01) && run.failure.empty());

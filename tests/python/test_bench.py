@@ -120,6 +120,8 @@ def test_workloads(report):
         for key in ("wall_seconds", "steps", "newton_iterations", "factorizations", "min_step", "max_step"):
             assert positive(c[key]), (name, key, c[key])
         assert c["max_step"] >= c["min_step"]
+        assert 0 < c["initialize_seconds"] < c["wall_seconds"]
+        assert c["seconds_per_step"] * c["steps"] == pytest.approx(c["wall_seconds"] - c["initialize_seconds"])
 
 
 def test_workloads_mirror_the_presets(report):
