@@ -23,10 +23,13 @@ foreach(lib cholmod umfpack amd colamd camd ccolamd suitesparseconfig)
   list(APPEND SUITESPARSE_LIBRARIES ${SUITESPARSE_${lib}_LIBRARY})
 endforeach()
 
+# The band Cholesky (solver/band_cholesky_solver.cpp) calls LAPACK: Debian's is OpenBLAS's.
+find_package(LAPACK REQUIRED)
+
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cpp/elastoslide/*.cpp)
 add_library(elastoslide_core STATIC ${CORE_SOURCES})
 target_include_directories(elastoslide_core PUBLIC ${PROJECT_SOURCE_DIR}/cpp ${SUITESPARSE_INCLUDE_DIR})
-target_link_libraries(elastoslide_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${SUITESPARSE_LIBRARIES})
+target_link_libraries(elastoslide_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${SUITESPARSE_LIBRARIES} LAPACK::LAPACK)
 # -Wno-maybe-uninitialized: GCC 12 false positives inside Eigen's AVX-512 code.
 target_compile_options(elastoslide_core PUBLIC -Wall -Wextra -Wno-maybe-uninitialized)
 if(ELASTOSLIDE_NATIVE)

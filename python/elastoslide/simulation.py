@@ -149,7 +149,11 @@ class Simulation:
             Newton iterations at most per step attempt.
         dt_min : float
             A step cut below this [s] stops the run with a SolverError.
-        linear_solver : {"auto", "cholmod", "umfpack"}
+        linear_solver : {"auto", "cholmod", "umfpack", "band"}
+            ``"auto"``: Cholesky (CHOLMOD's, or LAPACK's band Cholesky in the DOF order
+            where that is about as cheap: a beam meshed section by section), falling
+            back to UMFPACK where the tangent is indefinite; non-symmetric tangents take
+            UMFPACK.
 
         Returns
         -------

@@ -83,8 +83,9 @@ def solve_static(body: HexMesh, material, loads=(), clamp="tail", steps: int = 2
         g [m/s²] of a body force −g e_Y, ramped with the loads.
     tolerance : float
         Newton converges when ‖r‖ ≤ tolerance × the force scale of the step.
-    linear_solver : {"auto", "cholmod", "umfpack"}
-        ``"auto"``: CHOLMOD, falling back to UMFPACK where the tangent is indefinite.
+    linear_solver : {"auto", "cholmod", "umfpack", "band"}
+        ``"auto"``: CHOLMOD, or LAPACK's band Cholesky in the DOF order where that is
+        about as cheap, falling back to UMFPACK where the tangent is indefinite.
 
     Returns
     -------

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "elastoslide/error.hpp"
+#include "elastoslide/solver/band_cholesky_solver.hpp"
 #include "elastoslide/solver/cholmod_solver.hpp"
 #include "elastoslide/solver/linear_solver.hpp"
 #include "elastoslide/solver/sparse_matrix.hpp"
@@ -120,6 +121,17 @@ void zero_row_and_column(SparseMatrix& a, Index c) {
 
 constexpr int grid = 10;  // n = 1000
 
+/// An SPD band matrix of half-bandwidth `band` (diagonally dominant), full pattern.
+SparseMatrix band_matrix(Index n, Index band) {
+  std::vector<Eigen::Triplet<Scalar>> t;
+  for (Index i = 0; i < n; ++i)
+    for (Index j = std::max<Index>(0, i - band); j <= std::min(n - 1, i + band); ++j)
+      t.emplace_back(i, j, i == j ? 4.0 * band : -1.0 / (1 + std::abs(i - j)));
+  SparseMatrix a(n, n);
+  a.setFromTriplets(t.begin(), t.end());
+  return a;
+}
+
 }  // namespace
 
 TEST(LinearSolver, CholmodSolvesSpdGridOperator) {
@@ -175,7 +187,7 @@ TEST(LinearSolver, UmfpackSolvesSpdGridOperator) {
 
 TEST(LinearSolver, RefactorizationWithNewValuesReusesTheAnalysis) {
   for (auto kind : {es::LinearSolverKind::cholmod, es::LinearSolverKind::umfpack,
-                    es::LinearSolverKind::automatic}) {
+                    es::LinearSolverKind::automatic, es::LinearSolverKind::band}) {
     SparseMatrix a = grid_operator(grid, 0.1);
     auto solver = es::make_linear_solver(kind);
     solver->analyze(a);
@@ -294,7 +306,7 @@ TEST(LinearSolver, SingularMatrixThrowsSolverError) {
 TEST(LinearSolver, SolveDoesNotAllocateAfterTheFirstCall) {
   const SparseMatrix a = grid_operator(grid, 0.1);
   const VecX b = test_rhs(a.rows());
-  for (auto kind : {es::LinearSolverKind::cholmod, es::LinearSolverKind::umfpack}) {
+  for (auto kind : {es::LinearSolverKind::cholmod, es::LinearSolverKind::umfpack, es::LinearSolverKind::band}) {
     auto solver = es::make_linear_solver(kind);
     solver->factorize(a);
     VecX x;
@@ -313,12 +325,7 @@ TEST(LinearSolver, SolveDoesNotAllocateAfterTheFirstCall) {
 // copy it would build in fresh memory at every factorization for a postordered one.
 TEST(LinearSolver, CholmodFactorsABandInPlace) {
   const Index n = 600, band = 12;
-  std::vector<Eigen::Triplet<Scalar>> t;
-  for (Index i = 0; i < n; ++i)
-    for (Index j = std::max<Index>(0, i - band); j <= std::min(n - 1, i + band); ++j)
-      t.emplace_back(i, j, i == j ? 4.0 * band : -1.0 / (1 + std::abs(i - j)));
-  SparseMatrix a(n, n);
-  a.setFromTriplets(t.begin(), t.end());
+  const SparseMatrix a = band_matrix(n, band);
   es::CholmodSolver solver;
   solver.factorize(a);
   EXPECT_EQ(solver.factor_nonzeros(), n * (band + 1) - band * (band + 1) / 2);  // the band, no fill
@@ -331,6 +338,86 @@ TEST(LinearSolver, CholmodFactorsABandInPlace) {
   VecX x;
   solver.solve(b, x);
   EXPECT_LT(relative_residual(a, x, b), 1e-13);
+}
+
+TEST(LinearSolver, BandCholeskySolvesABandReadingItsUpperTriangle) {
+  const Index n = 600, band = 12;
+  const SparseMatrix a = band_matrix(n, band);
+  SparseMatrix lower_changed = a;  // the lower triangle is not read: garbage there changes nothing
+  for (Index col = 0; col < n; ++col)
+    for (SparseMatrix::InnerIterator it(lower_changed, col); it; ++it)
+      if (it.row() > col) it.valueRef() = 1e3;
+  es::BandCholeskySolver solver;
+  solver.analyze(lower_changed);
+  EXPECT_EQ(solver.bandwidth(), band);
+  solver.factorize(lower_changed);
+  EXPECT_EQ(solver.factor_nonzeros(), n * (band + 1) - band * (band + 1) / 2);
+  const VecX b = test_rhs(n);
+  VecX x, reference;
+  solver.solve(b, x);
+  EXPECT_LT(relative_residual(a, x, b), 1e-13);
+  es::CholmodSolver cholmod;
+  cholmod.factorize(a);
+  cholmod.solve(b, reference);
+  EXPECT_LT((x - reference).norm(), 1e-13 * reference.norm());
+  // Factorizing again with new values, and solving, allocate nothing.
+  SparseMatrix scaled = 2.0 * lower_changed;
+  allocations = 0;
+  counting = true;
+  solver.factorize(scaled);
+  solver.solve(b, x);
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_LT((2.0 * x - reference).norm(), 1e-13 * reference.norm());
+}
+
+TEST(LinearSolver, BandFlopsAreCholmodsMeasure) {
+  // On a band the DOF order fills least, so CHOLMOD's flop count is the band's own.
+  const Index n = 600, band = 12;
+  const SparseMatrix a = band_matrix(n, band);
+  es::CholmodSolver cholmod;
+  cholmod.analyze(a);
+  EXPECT_DOUBLE_EQ(es::BandCholeskySolver::cholesky_flops(n, band), cholmod.flops());
+  EXPECT_EQ(es::BandCholeskySolver::upper_bandwidth(a), band);
+}
+
+TEST(LinearSolver, BandCholeskyNamesTheColumnOfANonPositivePivot) {
+  SparseMatrix a = band_matrix(300, 5);
+  a.coeffRef(137, 137) = -1.0;  // the first 137 pivots are positive, this one is not
+  es::BandCholeskySolver solver;
+  try {
+    solver.factorize(a);
+    FAIL() << "expected NotPositiveDefinite";
+  } catch (const es::NotPositiveDefinite& e) {
+    EXPECT_EQ(e.column(), 137);
+    EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos) << e.what();
+  }
+  VecX x;
+  EXPECT_THROW(solver.solve(VecX::Ones(300), x), es::SolverError);
+}
+
+TEST(LinearSolver, AutomaticTakesTheBandOnlyWhereItIsCheap) {
+  // A band: as cheap as CHOLMOD, and faster. The grid operator in its natural order has
+  // a band of m² = 100 that CHOLMOD's orderings beat many times over.
+  es::AutomaticSolver on_band, on_grid;
+  const SparseMatrix band = band_matrix(600, 12), grid_op = grid_operator(grid, 0.1);
+  on_band.factorize(band);
+  on_grid.factorize(grid_op);
+  EXPECT_STREQ(on_band.name(), "band");
+  EXPECT_STREQ(on_grid.name(), "cholmod");
+  // An indefinite band falls back to UMFPACK, and the next factorization is the band's again.
+  SparseMatrix indefinite = band;
+  indefinite.coeffRef(50, 50) = -100.0;
+  const VecX b = test_rhs(600);
+  VecX x;
+  on_band.factorize(indefinite);
+  EXPECT_TRUE(on_band.used_fallback());
+  on_band.solve(b, x);
+  EXPECT_LT(relative_residual(indefinite, x, b), 1e-10);
+  on_band.factorize(band);
+  EXPECT_STREQ(on_band.name(), "band");
+  on_band.solve(b, x);
+  EXPECT_LT(relative_residual(band, x, b), 1e-13);
 }
 
 TEST(LinearSolver, SolveInPlace) {
@@ -350,7 +437,7 @@ TEST(LinearSolver, RejectsBadInput) {
   rectangular.insert(0, 0) = 1.0;
   rectangular.makeCompressed();
   for (auto kind : {es::LinearSolverKind::cholmod, es::LinearSolverKind::umfpack,
-                    es::LinearSolverKind::automatic}) {
+                    es::LinearSolverKind::automatic, es::LinearSolverKind::band}) {
     auto solver = es::make_linear_solver(kind);
     EXPECT_THROW(solver->analyze(rectangular), es::InputError);
     VecX x;
@@ -366,6 +453,7 @@ TEST(LinearSolver, ParsesSolverKinds) {
   EXPECT_EQ(es::parse_linear_solver_kind("cholmod"), es::LinearSolverKind::cholmod);
   EXPECT_EQ(es::parse_linear_solver_kind("umfpack"), es::LinearSolverKind::umfpack);
   EXPECT_EQ(es::parse_linear_solver_kind("auto"), es::LinearSolverKind::automatic);
+  EXPECT_EQ(es::parse_linear_solver_kind("band"), es::LinearSolverKind::band);
   try {
     es::parse_linear_solver_kind("bogus");
     FAIL() << "expected InputError";
@@ -377,4 +465,5 @@ TEST(LinearSolver, ParsesSolverKinds) {
   }
   EXPECT_STREQ(es::make_linear_solver(es::LinearSolverKind::cholmod)->name(), "cholmod");
   EXPECT_STREQ(es::make_linear_solver(es::LinearSolverKind::umfpack)->name(), "umfpack");
+  EXPECT_STREQ(es::make_linear_solver(es::LinearSolverKind::band)->name(), "band");
 }

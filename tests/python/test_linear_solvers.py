@@ -1,5 +1,5 @@
-"""The linear solvers inside a model: UMFPACK (LU) gives the CHOLMOD answer on SPD
-problems, static and dynamic; on an indefinite tangent the automatic solver falls back to
+"""The linear solvers inside a model: UMFPACK (LU) and the band Cholesky give the CHOLMOD
+answer on SPD problems, static and dynamic; on an indefinite tangent the automatic solver falls back to
 UMFPACK within the step, where CHOLMOD alone can only cut the step."""
 
 import math
@@ -33,15 +33,16 @@ def test_static_roll_up_needs_the_fallback_and_umfpack_alone_solves_it():
     assert lu.end_angles[-1, 0] == pytest.approx(math.pi, rel=0.01)
 
 
-def test_umfpack_runs_the_dynamics_as_cholmod_does():
+@pytest.mark.parametrize("solver", ["umfpack", "band"])
+def test_other_solvers_run_the_dynamics_as_cholmod_does(solver):
     body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(10, 1, 1))
     sim = es.Simulation(body, PAPER_NU0, es.RoughPlane(), loads=[es.EndTorque("tail", es.programs.Sine(3e-3, 0.02))],
                         integrator="hht", alpha=-0.3)
-    runs = {solver: sim.run(t_end=0.01, dt=1e-3, adaptive=False, output_interval=5e-3, linear_solver=solver)
-            for solver in ("cholmod", "umfpack")}
-    np.testing.assert_array_equal(runs["umfpack"].step_dt, runs["cholmod"].step_dt)
+    runs = {name: sim.run(t_end=0.01, dt=1e-3, adaptive=False, output_interval=5e-3, linear_solver=name)
+            for name in ("cholmod", solver)}
+    np.testing.assert_array_equal(runs[solver].step_dt, runs["cholmod"].step_dt)
     scale = np.abs(runs["cholmod"].displacements[-1]).max()
-    assert np.abs(runs["umfpack"].displacements[-1] - runs["cholmod"].displacements[-1]).max() < 1e-9 * scale
+    assert np.abs(runs[solver].displacements[-1] - runs["cholmod"].displacements[-1]).max() < 1e-9 * scale
 
 
 def test_automatic_solver_falls_back_to_umfpack_on_an_indefinite_tangent():

@@ -5,12 +5,6 @@
 
 namespace elastoslide {
 
-NotPositiveDefinite::NotPositiveDefinite(Index column, Index n)
-    : SolverError("CHOLMOD: matrix is not positive definite: the Cholesky factorization failed at "
-                  "column " + std::to_string(column) + " of " + std::to_string(n) +
-                  " (0-based, fill-reducing order)"),
-      column_(column) {}
-
 CholmodSolver::Common::Common() {
   cholmod_start(&c);
   c.print = 0;  // the core never prints; failures are reported by exceptions
@@ -113,6 +107,7 @@ void CholmodSolver::analyze(const SparseMatrix& a) {
   nonzeros_ = static_cast<Index>(a.nonZeros());
   // Exact nnz(L) for the chosen ordering, before supernodal amalgamation pads it.
   factor_nonzeros_ = static_cast<Index>(common_.c.lnz);
+  flops_ = common_.c.fl;
 }
 
 void CholmodSolver::factorize(const SparseMatrix& a) {
@@ -125,7 +120,8 @@ void CholmodSolver::factorize(const SparseMatrix& a) {
   if (!ok || common_.c.status < CHOLMOD_OK) fail("cholmod_factorize");
   // Not positive definite is only a CHOLMOD warning (status > 0, ok == TRUE).
   if (common_.c.status == CHOLMOD_NOT_POSDEF || factor_->minor < factor_->n) {
-    throw NotPositiveDefinite(static_cast<Index>(std::min(factor_->minor, factor_->n)), n_);
+    throw NotPositiveDefinite("CHOLMOD", static_cast<Index>(std::min(factor_->minor, factor_->n)), n_,
+                              "fill-reducing order");
   }
   if (!factor_->is_super) mark_consecutive_columns();
   factorized_ = true;

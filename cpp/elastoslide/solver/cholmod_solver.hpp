@@ -12,19 +12,6 @@
 
 namespace elastoslide {
 
-/// CHOLMOD found a pivot that is not positive: the matrix is not symmetric positive
-/// definite (or is singular). `column()` is the 0-based column, in CHOLMOD's fill-reducing
-/// permuted order, where the factorization stopped (CHOLMOD's `L->minor`).
-class NotPositiveDefinite : public SolverError {
-public:
-  NotPositiveDefinite(Index column, Index n);
-  /// Permuted column at which the factorization failed, in [0, n).
-  Index column() const { return column_; }
-
-private:
-  Index column_;
-};
-
 /// Cholesky A = LLᵀ of a symmetric positive definite n×n matrix.
 ///
 /// The matrix is passed to CHOLMOD as a view (no copy) of the Eigen CSC arrays with
@@ -48,6 +35,9 @@ public:
   const char* name() const override { return "cholmod"; }
   /// nnz(L) including the diagonal, excluding the explicit zeros of supernodal amalgamation.
   Index factor_nonzeros() const override { return factorized_ ? factor_nonzeros_ : 0; }
+  /// The factorization's flop count for the chosen ordering, Σ_j c_j² over the columns'
+  /// entries c_j (CHOLMOD's Common->fl); 0 before analyze().
+  double flops() const { return factor_ ? flops_ : 0; }
 
 private:
   /// cholmod_start in the constructor, cholmod_finish in the destructor; declared first so
@@ -75,6 +65,7 @@ private:
   Index n_ = 0;
   Index nonzeros_ = 0;  // of the analyzed pattern (both triangles)
   Index factor_nonzeros_ = 0;
+  double flops_ = 0;
   bool factorized_ = false;
 };
 

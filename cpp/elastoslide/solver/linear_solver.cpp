@@ -1,10 +1,16 @@
 #include "elastoslide/solver/linear_solver.hpp"
 
 #include "elastoslide/error.hpp"
+#include "elastoslide/solver/band_cholesky_solver.hpp"
 #include "elastoslide/solver/cholmod_solver.hpp"
 #include "elastoslide/solver/umfpack_solver.hpp"
 
 namespace elastoslide {
+
+NotPositiveDefinite::NotPositiveDefinite(const std::string& backend, Index column, Index n, const std::string& order)
+    : SolverError(backend + ": matrix is not positive definite: the Cholesky factorization failed at column " +
+                  std::to_string(column) + " of " + std::to_string(n) + " (0-based, " + order + ")"),
+      column_(column) {}
 
 std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind) {
   switch (kind) {
@@ -14,14 +20,19 @@ std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind) {
       return std::make_unique<UmfpackSolver>();
     case LinearSolverKind::automatic:
       return std::make_unique<AutomaticSolver>();
+    case LinearSolverKind::band:
+      return std::make_unique<BandCholeskySolver>();
   }
   throw InputError("make_linear_solver: unknown LinearSolverKind " +
                    std::to_string(static_cast<int>(kind)));
 }
 
 LinearSolverKind unsymmetric_solver_kind(LinearSolverKind requested, const std::string& why) {
-  require(requested != LinearSolverKind::cholmod,
-          "the linear solver 'cholmod' needs a symmetric matrix, but " + why + ": choose 'umfpack' or 'auto'");
+  const char* cholesky = requested == LinearSolverKind::cholmod ? "cholmod"
+                         : requested == LinearSolverKind::band  ? "band"
+                                                                : nullptr;
+  require(cholesky == nullptr, std::string("the linear solver '") + (cholesky ? cholesky : "") +
+                                   "' needs a symmetric matrix, but " + why + ": choose 'umfpack' or 'auto'");
   return LinearSolverKind::umfpack;
 }
 
@@ -29,27 +40,37 @@ LinearSolverKind parse_linear_solver_kind(const std::string& name) {
   if (name == "cholmod") return LinearSolverKind::cholmod;
   if (name == "umfpack") return LinearSolverKind::umfpack;
   if (name == "auto") return LinearSolverKind::automatic;
-  throw InputError("unknown linear solver '" + name + "'; choose one of: cholmod, umfpack, auto");
+  if (name == "band") return LinearSolverKind::band;
+  throw InputError("unknown linear solver '" + name + "'; choose one of: cholmod, umfpack, auto, band");
 }
 
 AutomaticSolver::AutomaticSolver()
-    : cholmod_(std::make_unique<CholmodSolver>()), umfpack_(std::make_unique<UmfpackSolver>()) {}
+    : cholmod_(std::make_unique<CholmodSolver>()),
+      band_(std::make_unique<BandCholeskySolver>()),
+      umfpack_(std::make_unique<UmfpackSolver>()) {}
 
 AutomaticSolver::~AutomaticSolver() = default;
 
-LinearSolver& AutomaticSolver::active() {
-  return used_fallback_ ? static_cast<LinearSolver&>(*umfpack_) : *cholmod_;
+LinearSolver& AutomaticSolver::cholesky() {
+  return use_band_ ? static_cast<LinearSolver&>(*band_) : *cholmod_;
 }
 
+LinearSolver& AutomaticSolver::active() { return used_fallback_ ? *umfpack_ : cholesky(); }
+
 const LinearSolver& AutomaticSolver::active() const {
-  return used_fallback_ ? static_cast<const LinearSolver&>(*umfpack_) : *cholmod_;
+  if (used_fallback_) return *umfpack_;
+  return use_band_ ? static_cast<const LinearSolver&>(*band_) : *cholmod_;
 }
 
 void AutomaticSolver::analyze(const SparseMatrix& a) {
   analyzed_ = false;
   umfpack_analyzed_ = false;  // UMFPACK is analyzed only if a fallback ever needs it
   used_fallback_ = false;
+  use_band_ = false;
   cholmod_->analyze(a);
+  const Index kd = BandCholeskySolver::upper_bandwidth(a);
+  use_band_ = BandCholeskySolver::cholesky_flops(a.rows(), kd) <= band_advantage * cholmod_->flops();
+  if (use_band_) band_->analyze(a);
   analyzed_ = true;
 }
 
@@ -57,7 +78,7 @@ void AutomaticSolver::factorize(const SparseMatrix& a) {
   if (!analyzed_) analyze(a);
   used_fallback_ = false;
   try {
-    cholmod_->factorize(a);
+    cholesky().factorize(a);
     return;
   } catch (const NotPositiveDefinite&) {
     // Indefinite this time: LU for this factorization only, Cholesky is tried again next time.

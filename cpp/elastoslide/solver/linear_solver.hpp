@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "elastoslide/error.hpp"
 #include "elastoslide/solver/sparse_matrix.hpp"
 #include "elastoslide/types.hpp"
 
@@ -32,7 +33,7 @@ public:
   /// @throws InputError if b has the wrong length, SolverError if nothing is factorized.
   virtual void solve(const VecX& b, VecX& x) = 0;
 
-  /// Short backend name ("cholmod", "umfpack").
+  /// Short backend name ("cholmod", "band", "umfpack").
   virtual const char* name() const = 0;
 
   /// Nonzeros of the factor: nnz(L) for Cholesky, nnz(L+U) (unit diagonal of L not
@@ -40,11 +41,26 @@ public:
   virtual Index factor_nonzeros() const = 0;
 };
 
+/// A Cholesky factorization found a pivot that is not positive: the matrix is not
+/// symmetric positive definite (or is singular). `column()` is the 0-based column where
+/// it stopped, in the order the backend factored (CHOLMOD: its fill-reducing order, as
+/// CHOLMOD's `L->minor`; the band: the given order).
+class NotPositiveDefinite : public SolverError {
+public:
+  NotPositiveDefinite(const std::string& backend, Index column, Index n, const std::string& order);
+  /// Column at which the factorization failed, in [0, n).
+  Index column() const { return column_; }
+
+private:
+  Index column_;
+};
+
 /// Which backend make_linear_solver() builds.
 enum class LinearSolverKind {
   cholmod,    ///< supernodal Cholesky LLᵀ; symmetric positive definite matrices only
   umfpack,    ///< unsymmetric multifrontal LU; any nonsingular matrix
-  automatic,  ///< CHOLMOD, falling back to UMFPACK when the matrix is not positive definite
+  automatic,  ///< Cholesky (CHOLMOD or the band, whichever is cheaper), falling back to UMFPACK when the matrix is not positive definite
+  band,       ///< band Cholesky in the given order (LAPACK); symmetric positive definite matrices only
 };
 
 /// A new solver of the given kind.
@@ -55,18 +71,24 @@ std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind);
 /// @throws InputError for `cholmod`, naming `why`.
 LinearSolverKind unsymmetric_solver_kind(LinearSolverKind requested, const std::string& why);
 
-/// "cholmod" | "umfpack" | "auto" -> the kind.
+/// "cholmod" | "umfpack" | "auto" | "band" -> the kind.
 /// @throws InputError naming the received value and the choices.
 LinearSolverKind parse_linear_solver_kind(const std::string& name);
 
+class BandCholeskySolver;
 class CholmodSolver;
 class UmfpackSolver;
 
-/// Tries CHOLMOD at every factorize(); when CHOLMOD reports the matrix is not positive
+/// Tries Cholesky at every factorize(); when it reports the matrix is not positive
 /// definite (e.g. a tangent that lost definiteness near a buckling or under the friction
 /// terms) that factorization is done by UMFPACK instead. The next factorize() tries
-/// CHOLMOD again. UMFPACK's symbolic analysis is done lazily, at the first fallback for the
-/// current pattern, and reused after.
+/// Cholesky again. UMFPACK's symbolic analysis is done lazily, at the first fallback for
+/// the current pattern, and reused after.
+///
+/// The Cholesky is CHOLMOD's, or the band's in the given order where that costs at most
+/// band_advantage × CHOLMOD's flops for its best ordering: a beam meshed section by
+/// section, whose factor fills its band (160×8×8: 2.96 against 2.85 GFLOP), factors at
+/// 13–14 GFLOP/s as a band against CHOLMOD's 7 (bench `cholmod`, the Xeon).
 class AutomaticSolver final : public LinearSolver {
 public:
   AutomaticSolver();
@@ -77,19 +99,26 @@ public:
   void analyze(const SparseMatrix& a) override;
   void factorize(const SparseMatrix& a) override;
   void solve(const VecX& b, VecX& x) override;
-  /// Backend of the last factorization: "cholmod" or "umfpack" ("cholmod" before any).
+  /// Backend of the last factorization: "cholmod", "band" or "umfpack" (the Cholesky's
+  /// before any).
   const char* name() const override;
   Index factor_nonzeros() const override;
 
   /// True if the last factorization fell back to UMFPACK.
   bool used_fallback() const { return used_fallback_; }
 
+  /// The band is taken where its flops are at most this many times CHOLMOD's.
+  static constexpr double band_advantage = 1.5;
+
 private:
+  LinearSolver& cholesky();
   LinearSolver& active();
   const LinearSolver& active() const;
 
   std::unique_ptr<CholmodSolver> cholmod_;
+  std::unique_ptr<BandCholeskySolver> band_;
   std::unique_ptr<UmfpackSolver> umfpack_;
+  bool use_band_ = false;  // for the current pattern
   bool analyzed_ = false;
   bool umfpack_analyzed_ = false;  // for the current pattern
   bool used_fallback_ = false;
