@@ -33,6 +33,7 @@
 #include "elastoslide/mesh/box_mesh.hpp"
 #include "elastoslide/model/model.hpp"
 #include "elastoslide/model/simulation.hpp"
+#include "elastoslide/solver/band_cholesky_solver.hpp"
 #include "elastoslide/solver/cholmod_solver.hpp"
 #include "distorted_element.hpp"
 #include "workloads.hpp"
@@ -366,6 +367,11 @@ struct CholmodResult {
   Index dofs = 0, nonzeros = 0, factor_nonzeros = 0;
   double analyze_seconds = 0, relative_residual = 0;
   Timing factorize, solve;
+  // The band Cholesky on the same matrix, and which of the two AutomaticSolver takes.
+  Index bandwidth = 0;
+  double cholmod_flops = 0, band_flops = 0, band_relative_residual = 0;
+  Timing band_factorize, band_solve;
+  std::string automatic_choice;
 };
 
 /// BLAS threads of OpenBLAS (which CHOLMOD's supernodal factorization calls), or -1 if
@@ -418,7 +424,19 @@ void assemble_and_factor(const Divisions& d, int max_threads, double budget, Ass
   VecX x;
   chol_out.solve = time_repeated(10, 2000, budget, [&] { solver.solve(b, x); });
   chol_out.relative_residual = (tangent * x - b).norm() / b.norm();
+  chol_out.cholmod_flops = solver.flops();
   asm_out.peak_rss_mib = peak_rss_mib();
+
+  BandCholeskySolver band;
+  band.analyze(tangent);
+  chol_out.bandwidth = band.bandwidth();
+  chol_out.band_flops = BandCholeskySolver::cholesky_flops(asm_out.dofs, band.bandwidth());
+  chol_out.band_factorize = time_repeated(3, 200, budget, [&] { band.factorize(tangent); });
+  chol_out.band_solve = time_repeated(10, 2000, budget, [&] { band.solve(b, x); });
+  chol_out.band_relative_residual = (tangent * x - b).norm() / b.norm();
+  AutomaticSolver automatic;
+  automatic.factorize(tangent);
+  chol_out.automatic_choice = automatic.name();
   std::cerr << "[bench] cholmod " << d.name() << ": analyze " << chol_out.analyze_seconds << " s, factorize "
             << chol_out.factorize.median << " s, solve " << chol_out.solve.median << " s, nnz(L) "
             << chol_out.factor_nonzeros << "\n";
@@ -468,7 +486,9 @@ void assembly_and_cholmod_sections(Json& json, bool quick) {
 
   json.begin_object("cholmod");
   json.field("what", "CholmodSolver on the assembly section's tangents (SPD): analyze once, numeric factorization "
-                     "with the symbolic analysis reused, solve with one right-hand side");
+                     "with the symbolic analysis reused, solve with one right-hand side; band_*: BandCholeskySolver "
+                     "(LAPACK dpbtrf in the DOF order) on the same matrix; flops: sum of squared factor column "
+                     "counts of each; automatic_choice: the one AutomaticSolver (linear_solver = auto) takes");
   json.field("statistic", "median (and best) after one warm-up, of at least 3 factorizations / 10 solves and at "
                           "least 0.25 s (0.01 s with --quick); analyze: one call");
   json.field("blas_threads", blas_threads());
@@ -482,6 +502,12 @@ void assembly_and_cholmod_sections(Json& json, bool quick) {
     json.field("solve_repetitions", c.solve.repetitions);
     json.field("factor_nonzeros", c.factor_nonzeros).field("fill_ratio", double(c.factor_nonzeros) / c.nonzeros);
     json.field("solve_relative_residual", c.relative_residual);
+    json.field("flops", c.cholmod_flops).field("bandwidth", c.bandwidth).field("band_flops", c.band_flops);
+    json.field("band_factorize_seconds", c.band_factorize.median)
+        .field("band_factorize_best_seconds", c.band_factorize.best);
+    json.field("band_solve_seconds", c.band_solve.median).field("band_solve_best_seconds", c.band_solve.best);
+    json.field("band_solve_relative_residual", c.band_relative_residual);
+    json.field("automatic_choice", c.automatic_choice);
     json.end_object();
   }
   json.end_array().end_object();

@@ -80,6 +80,12 @@ def test_assembly_and_cholmod(report):
         for key in ("analyze_seconds", "factorize_seconds", "solve_seconds"):
             assert positive(c[key]), key
         assert c["solve_relative_residual"] < 1e-6
+        # The band's flops are those of the DOF order filled in, one of CHOLMOD's
+        # orderings: never fewer than CHOLMOD's best. "auto" takes the band within 1.5×.
+        assert positive(c["band_factorize_seconds"]) and c["band_solve_relative_residual"] < 1e-6
+        assert c["flops"] <= c["band_flops"]
+        assert c["automatic_choice"] == ("band" if c["band_flops"] <= 1.5 * c["flops"] else "cholmod")
+    assert cholmod[1]["automatic_choice"] == "band"  # 20x2x2: 0.90 against 0.71 MFLOP
 
 
 def test_b1_run(report):
