@@ -6,10 +6,8 @@
 #include "elastoslide/error.hpp"
 
 extern "C" {
-// LAPACK (OpenBLAS's): band Cholesky and its solves.
+// LAPACK (OpenBLAS's) band Cholesky.
 void dpbtrf_(const char* uplo, const int* n, const int* kd, double* ab, const int* ldab, int* info);
-void dpbtrs_(const char* uplo, const int* n, const int* kd, const int* nrhs, const double* ab, const int* ldab,
-             double* b, const int* ldb, int* info);
 }
 
 namespace elastoslide {
@@ -75,10 +73,21 @@ void BandCholeskySolver::solve(const VecX& b, VecX& x) {
   if (!factorized_) throw SolverError("BandCholeskySolver: solve() before a successful factorize()");
   require_rhs_length(b, n_, "BandCholeskySolver");
   if (&x != &b) x = b;
-  const int n = static_cast<int>(n_), kd = static_cast<int>(kd_), ldab = static_cast<int>(kd_ + 1), one = 1;
-  int info = 0;
-  if (n > 0) dpbtrs_("L", &n, &kd, &one, band_.data(), &ldab, x.data(), &n, &info);
-  if (info != 0) throw SolverError("band Cholesky: dpbtrs rejected argument " + std::to_string(-info));
+  // L y = b, then Lᵀ x = y, column by column: each a contiguous axpy or dot product of
+  // the column's band below the diagonal (LAPACK's dpbtrs took 1.3× as long at kd = 41).
+  const std::size_t ld = static_cast<std::size_t>(kd_ + 1);
+  Scalar* v = x.data();
+  for (Index j = 0; j < n_; ++j) {
+    const Scalar* column = band_.data() + static_cast<std::size_t>(j) * ld;
+    const Index below = std::min(kd_, n_ - 1 - j);
+    const Scalar vj = v[j] /= column[0];
+    Eigen::Map<VecX>(v + j + 1, below).noalias() -= vj * Eigen::Map<const VecX>(column + 1, below);
+  }
+  for (Index j = n_ - 1; j >= 0; --j) {
+    const Scalar* column = band_.data() + static_cast<std::size_t>(j) * ld;
+    const Index below = std::min(kd_, n_ - 1 - j);
+    v[j] = (v[j] - Eigen::Map<const VecX>(column + 1, below).dot(Eigen::Map<const VecX>(v + j + 1, below))) / column[0];
+  }
 }
 
 }  // namespace elastoslide

@@ -1,7 +1,7 @@
 #pragma once
 /// @file band_cholesky_solver.hpp
 /// Cholesky of a symmetric positive definite band matrix in its given order, by LAPACK's
-/// blocked band factorization (dpbtrf/dpbtrs; Golub & Van Loan, Matrix Computations,
+/// blocked band factorization (dpbtrf; Golub & Van Loan, Matrix Computations,
 /// §4.3). A beam meshed section by section is banded in its DOF order, and its factor
 /// fills that band almost completely (160×8×8: 10.7 M band entries against CHOLMOD's
 /// nnz(L) of 10.5 M), so the band stores nothing extra. There LAPACK's blocks of the band
