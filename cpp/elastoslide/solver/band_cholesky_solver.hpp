@@ -35,11 +35,12 @@ public:
   /// Σ_j c_j², c_j the entries of column j of the band factor: the measure of CHOLMOD's
   /// flop count (cholmod_common::fl), for comparing the two.
   static double cholesky_flops(Index n, Index kd);
-  static Index band_entries(Index n, Index kd);
   /// The half-bandwidth of the upper triangle of `a`.
   static Index upper_bandwidth(const SparseMatrix& a);
 
 private:
+  static Index band_entries(Index n, Index kd);
+
   std::vector<Scalar> band_;  // (kd + 1) × n, column-major; entry (i, j), i ≥ j, at i − j + j (kd + 1)
   Index n_ = 0, kd_ = 0;
   Index nonzeros_ = 0;  // of the analyzed pattern (both triangles)

@@ -1,5 +1,7 @@
 #include "elastoslide/solver/linear_solver.hpp"
 
+#include <utility>
+
 #include "elastoslide/error.hpp"
 #include "elastoslide/solver/band_cholesky_solver.hpp"
 #include "elastoslide/solver/cholmod_solver.hpp"
@@ -51,16 +53,13 @@ AutomaticSolver::AutomaticSolver()
 
 AutomaticSolver::~AutomaticSolver() = default;
 
-LinearSolver& AutomaticSolver::cholesky() {
-  return use_band_ ? static_cast<LinearSolver&>(*band_) : *cholmod_;
-}
-
-LinearSolver& AutomaticSolver::active() { return used_fallback_ ? *umfpack_ : cholesky(); }
-
 const LinearSolver& AutomaticSolver::active() const {
   if (used_fallback_) return *umfpack_;
-  return use_band_ ? static_cast<const LinearSolver&>(*band_) : *cholmod_;
+  if (use_band_) return *band_;
+  return *cholmod_;
 }
+
+LinearSolver& AutomaticSolver::active() { return const_cast<LinearSolver&>(std::as_const(*this).active()); }
 
 void AutomaticSolver::analyze(const SparseMatrix& a) {
   analyzed_ = false;
@@ -78,7 +77,7 @@ void AutomaticSolver::factorize(const SparseMatrix& a) {
   if (!analyzed_) analyze(a);
   used_fallback_ = false;
   try {
-    cholesky().factorize(a);
+    active().factorize(a);  // the Cholesky
     return;
   } catch (const NotPositiveDefinite&) {
     // Indefinite this time: LU for this factorization only, Cholesky is tried again next time.

@@ -111,8 +111,7 @@ public:
   static constexpr double band_advantage = 1.5;
 
 private:
-  LinearSolver& cholesky();
-  LinearSolver& active();
+  LinearSolver& active();  // the one of the last factorization (the Cholesky before any)
   const LinearSolver& active() const;
 
   std::unique_ptr<CholmodSolver> cholmod_;
