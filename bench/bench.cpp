@@ -883,7 +883,7 @@ double relative_history_difference(const std::vector<T>& run, const std::vector<
   return largest > floor ? difference / largest : std::numeric_limits<double>::quiet_NaN();
 }
 
-void workloads_section(Json& json, bool quick, int threads) {
+void workloads_section(Json& json, bool quick, int threads, const std::vector<std::string>& names) {
   omp_set_num_threads(threads);
   json.begin_object("workloads");
   std::ostringstream tolerance;  // as the value reads (std::to_string keeps 6 decimals)
@@ -897,7 +897,7 @@ void workloads_section(Json& json, bool quick, int threads) {
                           "body's rotation about Y (Kabsch fit of the nodes in the plane). Each must be <= 0.01 "
                           "where it applies (null where the reference's excursion is below 1e-6 of the body length, resp. 1e-3 rad).");
   json.begin_array("cases");
-  for (const std::string& name : workloads::names) {
+  for (const std::string& name : names) {
     const workloads::Workload w = workloads::make(name, quick);
     const SimulationOptions defaults;
     SimulationOptions tight = defaults;
@@ -1070,21 +1070,25 @@ void control_section(Json& json, bool quick, int threads) {
   json.end_object();
 }
 
-constexpr const char* usage = "usage: elastoslide_bench [--quick] [--out FILE] [--only SECTION[,SECTION...]]\n"
+constexpr const char* usage = "usage: elastoslide_bench [--quick] [--out FILE] [--only SECTION[,SECTION...]] "
+                              "[--workloads W1[,W2...]]\n"
                               "sections: kernel, assembly (with cholmod), B1 (with B1_dt_check), B1_80x4x4, "
-                              "scaling, B1_160x8x8, workloads, control";
+                              "scaling, B1_160x8x8, workloads, control; --workloads: which of W1-W9 the workloads "
+                              "section runs (all by default)";
 const std::vector<std::string> section_names{"kernel",  "assembly",   "B1",       "B1_80x4x4",
                                              "scaling", "B1_160x8x8", "workloads", "control"};
 
-std::vector<std::string> split_list(const std::string& list) {
+/// The comma-separated `list`, each item one of `known` (a `what` of that name otherwise).
+std::vector<std::string> split_list(const std::string& list, const std::vector<std::string>& known,
+                                    const std::string& what) {
   std::vector<std::string> items;
   std::size_t start = 0;
   for (std::size_t comma; (comma = list.find(',', start)) != std::string::npos; start = comma + 1)
     items.push_back(list.substr(start, comma - start));
   items.push_back(list.substr(start));
   for (const std::string& item : items)
-    if (std::find(section_names.begin(), section_names.end(), item) == section_names.end())
-      throw std::invalid_argument("unknown section '" + item + "'; " + usage);
+    if (std::find(known.begin(), known.end(), item) == known.end())
+      throw std::invalid_argument("unknown " + what + " '" + item + "'; " + usage);
   return items;
 }
 
@@ -1092,6 +1096,7 @@ int run(int argc, char** argv) {
   bool quick = false;
   std::string out_file;
   std::vector<std::string> only = section_names;
+  std::vector<std::string> cases = workloads::names;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     if (arg == "--quick") {
@@ -1099,7 +1104,9 @@ int run(int argc, char** argv) {
     } else if (arg == "--out" && k + 1 < argc) {
       out_file = argv[++k];
     } else if (arg == "--only" && k + 1 < argc) {
-      only = split_list(argv[++k]);
+      only = split_list(argv[++k], section_names, "section");
+    } else if (arg == "--workloads" && k + 1 < argc) {
+      cases = split_list(argv[++k], workloads::names, "workload");
     } else if (arg == "-h" || arg == "--help") {
       std::cout << usage << "\n";
       return 0;
@@ -1126,7 +1133,7 @@ int run(int argc, char** argv) {
   if (wanted("B1_80x4x4") && !quick) b1_80x4x4_section(json, default_threads);
   if (wanted("scaling")) scaling_section(json, quick, default_threads);
   if (wanted("B1_160x8x8") && !quick) section_refinement_section(json, default_threads);
-  if (wanted("workloads")) workloads_section(json, quick, default_threads);
+  if (wanted("workloads")) workloads_section(json, quick, default_threads, cases);
   if (wanted("control")) control_section(json, quick, default_threads);
   machine_section(json, load_at_start, seconds_since(start));
   json.end_object();

@@ -55,7 +55,18 @@ inline DynamicLoads muscle_wave(const HexMesh& mesh, double amplitude, double wa
   return loads;
 }
 
-/// W1 ... W7 by name; `quick`: a 10 x 1 x 1 mesh (W6: 20 x 2 x 2) for 0.02 s, to check the report.
+/// The snake presets' in-plane muscle wave (examples/snake_anisotropic.toml): 2e-3 N m from
+/// head to tail, period 0.5 s, ramped in over 0.25 s; with `lift`, snake_lifting.toml's lift
+/// wave too: 2e-4 N m about X, a quarter period ahead.
+inline DynamicLoads snake_waves(const HexMesh& mesh, bool lift) {
+  DynamicLoads loads = muscle_wave(mesh, 2e-3, -0.1);
+  if (lift)
+    loads.active_moments.emplace_back(
+        mesh, std::make_shared<TravellingWave>(2e-4, 0.5, -0.1, 1.5708, ramp(0.25)), BendingAxis::X);
+  return loads;
+}
+
+/// W1 ... W9 by name; `quick`: a 10 x 1 x 1 mesh (W6: 20 x 2 x 2) for 0.02 s, to check the report.
 inline Workload make(const std::string& name, bool quick) {
   const bool fine = name == "W6";
   const HexMesh mesh = quick ? make_beam_mesh(length, width, height, fine ? 20 : 10, fine ? 2 : 1, fine ? 2 : 1)
@@ -104,6 +115,28 @@ inline Workload make(const std::string& name, bool quick) {
     w.t_end = 2.0;
     w.parameters = {{"young", 1.7e6}, {"amplitude", 2e-3},      {"period", 0.5},  {"wavelength", -0.1},
                     {"forward", 1.0}, {"backward", 1.5},        {"lateral", 2.0}, {"t_end_preset", 2.0}};
+  } else if (name == "W8") {
+    w.what = "sidewinding preset: Neo-Hookean E = 1.7e6, in-plane muscle wave 2e-3 N m head to tail with a lift "
+             "wave 2e-4 N m about X a quarter period ahead, unilateral contact, friction 0.1 : 0.15 : 0.2";
+    w.material = NeoHookean(ElasticConstants(1.7e6, 0.48, rho));
+    w.loads = snake_waves(mesh, true);
+    w.floor = RoughPlane(FrictionCoefficients{0.1, 0.15, 0.2}, 1e-4, NormalPressure::weight, FrictionLaw::paper,
+                         AnisotropicForm::direction, ContactKind::unilateral);
+    w.t_end = 2.0;
+    w.parameters = {{"young", 1.7e6}, {"amplitude", 2e-3}, {"lift_amplitude", 2e-4}, {"period", 0.5},
+                    {"wavelength", -0.1}, {"forward", 0.1}, {"backward", 0.15}, {"lateral", 0.2},
+                    {"t_end_preset", 2.0}};
+  } else if (name == "W9") {
+    const FrictionCoefficients snake{1.0, 1.5, 2.0};
+    w.what = "tipping floor: the anisotropic snake preset (W7) on unilateral contact, where mu_lat = 2 > B / (2 H) "
+             "tips the sections onto their edges";
+    w.material = NeoHookean(ElasticConstants(1.7e6, 0.48, rho));
+    w.loads = snake_waves(mesh, false);
+    w.floor = RoughPlane(snake, 1e-4, NormalPressure::weight, FrictionLaw::paper, AnisotropicForm::direction,
+                         ContactKind::unilateral);
+    w.t_end = 0.5;
+    w.parameters = {{"young", 1.7e6}, {"amplitude", 2e-3}, {"wavelength", -0.1}, {"forward", 1.0},
+                    {"backward", 1.5}, {"lateral", 2.0}};
   } else {
     throw std::invalid_argument("unknown workload " + name);
   }
@@ -111,6 +144,6 @@ inline Workload make(const std::string& name, bool quick) {
   return w;
 }
 
-inline const std::vector<std::string> names{"W1", "W2", "W3", "W4", "W5", "W6", "W7"};
+inline const std::vector<std::string> names{"W1", "W2", "W3", "W4", "W5", "W6", "W7", "W8", "W9"};
 
 }  // namespace workloads

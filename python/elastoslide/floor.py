@@ -62,8 +62,10 @@ class RoughPlane:
         ``"bilateral"`` (the paper): the bottom face stays on the plane, u_Y = 0 there.
         ``"unilateral"``: the bottom nodes may leave the plane and touch down again; the
         normal force of each is a penalty, N = k A max(0, −gap), computed inside each
-        Newton iteration (cpp/elastoslide/contact/penalty_contact.hpp), and friction uses
-        it. ``normal_pressure`` must then stay ``"weight"`` (it is not used). A run starts
+        Newton iteration (cpp/elastoslide/contact/penalty_contact.hpp); friction uses the
+        normal force of the step's start (lagged one step, as Incremental Potential Contact
+        does), so that the step matrix stays symmetric and Newton does not cycle where
+        points open and close. ``normal_pressure`` must then stay ``"weight"`` (it is not used). A run starts
         from the static equilibrium on the contact (lift-off included), or from a given
         displacement, e.g. above the plane.
     contact_stiffness : float
@@ -78,9 +80,9 @@ class RoughPlane:
         point in a patch (by its current position, X ∈ [x_min, x_max), Z ∈ [z_min, z_max))
         takes its coefficients, elsewhere the plane's. Patches may not overlap.
 
-    Body-frame friction, and friction on unilateral contact, make the step matrix
-    non-symmetric: the run then solves it with UMFPACK's LU (``linear_solver="auto"``;
-    ``"cholmod"`` is refused).
+    Body-frame friction has a non-symmetric tangent: Newton iterates with its symmetric
+    positive semi-definite part on the exact residual (the converged step is the same),
+    so the step matrix is factored by Cholesky as on the isotropic plane.
     """
 
     def __init__(self, mu: float = 1.0, epsilon: float = 1e-4, normal_pressure: str = "weight", law: str = "paper",

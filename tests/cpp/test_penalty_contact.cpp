@@ -6,6 +6,7 @@
 // before it slides at F = μ m g, a squat one slides; a dropped block lands and rests.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -328,11 +329,13 @@ TEST(UnilateralContact, SnapshotNamesTheOpenStuckAndSlidingPoints) {
 }
 
 TEST(UnilateralContact, NewtonConvergesQuadraticallyWithFrictionOnThePenalty) {
-  // A block sliding at 0.1 m/s on unilateral contact with body-frame friction (smooth law):
-  // friction depends on N(u_Y), whose coupling −∂f/∂u_Y = (f/N) k A is in the tangent; full
-  // Newton converges at order 2: log(r_{k+1}/r_k)/log(r_k/r_{k-1}) ≥ 1.8 at the last
-  // iteration above the round-off floor (10× the final residual; the first correction
-  // overshoots to 1e3 of the predictor's residual, then it contracts).
+  // A block sliding at 0.1 m/s on unilateral contact with body-frame friction (smooth law,
+  // 0.4 : 0.6 : 0.8, below the tipping threshold B/(2H) = 1, so that no point opens), under
+  // the normal forces of the step's start; full Newton on the consistent tangent (the
+  // penalty's stiffness, the friction's velocity and axis terms). The first correction
+  // overshoots the predictor's residual (15.7 N against 0.07 N); from there the next one
+  // contracts it by 1e-5 at least and the one after reaches the round-off floor (1e-12 of
+  // it): a tangent off by a relative δ would contract by about δ per iteration instead.
   const HexMesh mesh = make_beam_mesh(0.02, 0.02, 0.01, 2, 2, 2);
   DynamicLoads loads;
   loads.gravity = g;
@@ -340,8 +343,9 @@ TEST(UnilateralContact, NewtonConvergesQuadraticallyWithFrictionOnThePenalty) {
   options.steps.adaptive = false;
   options.steps.dt_max = 1e-3;
   options.newton.reuse_factorization = false;
+  options.symmetric_contact = false;  // the consistent tangent, whose convergence this checks
   options.newton.residual_tolerance = 1e-12;
-  const RoughPlane floor(FrictionCoefficients{1.0, 1.5, 2.0}, 1e-4, NormalPressure::weight, FrictionLaw::smooth,
+  const RoughPlane floor(FrictionCoefficients{0.4, 0.6, 0.8}, 1e-4, NormalPressure::weight, FrictionLaw::smooth,
                          AnisotropicForm::direction, ContactKind::unilateral, 0);
   Simulation sim(mesh, StVenantKirchhoff(ElasticConstants(1.7e8, 0.3, 1.7e3)), ElementTechnology::stabilized,
                  FloorSpec{floor}, loads, options);
@@ -354,9 +358,8 @@ TEST(UnilateralContact, NewtonConvergesQuadraticallyWithFrictionOnThePenalty) {
   std::cout << "[unilateral Newton] residuals:";
   for (Scalar x : r) std::cout << " " << x;
   std::cout << "\n";
-  std::size_t last = 0;
-  for (std::size_t k = 2; k < r.size(); ++k)
-    if (r[k] > 10 * r.back()) last = k;
-  ASSERT_GE(last, 2u);
-  EXPECT_GE(std::log(r[last] / r[last - 1]) / std::log(r[last - 1] / r[last - 2]), 1.8);
+  const std::size_t peak = std::max_element(r.begin(), r.end()) - r.begin();
+  ASSERT_GE(r.size(), peak + 3);
+  EXPECT_LE(r[peak + 1], 1e-5 * r[peak]);
+  EXPECT_LE(r[peak + 2], 1e-12 * r[peak]);
 }

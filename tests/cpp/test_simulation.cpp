@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "elastoslide/loads/moment_field.hpp"
 #include "elastoslide/mesh/box_mesh.hpp"
 #include "elastoslide/model/simulation.hpp"
 
@@ -524,6 +525,7 @@ TEST(BodyFrameFriction, NewtonConvergesQuadratically) {
   options.steps.adaptive = false;
   options.steps.dt_max = 2e-3;
   options.newton.reuse_factorization = false;
+  options.symmetric_contact = false;  // the consistent tangent, whose order this checks
   options.newton.residual_tolerance = 1e-12;  // ends at the round-off floor (increment_tolerance)
   Simulation sim(mesh, StVenantKirchhoff(stiff), ElementTechnology::stabilized,
                  FloorSpec{RoughPlane(snake, 1e-4, NormalPressure::weight, FrictionLaw::smooth, AnisotropicForm::direction)},
@@ -541,4 +543,40 @@ TEST(BodyFrameFriction, NewtonConvergesQuadratically) {
     if (r[k] > 1e-9 * r[0]) last = k;
   ASSERT_GE(last, 2u);
   EXPECT_GE(std::log(r[last] / r[last - 1]) / std::log(r[last - 1] / r[last - 2]), 1.8);
+}
+
+TEST(SymmetricContactMatrix, TakesTheConsistentTangentsSteps) {
+  // A soft muscle-wave gait on the snake floor, bilateral (body-frame friction), and on
+  // unilateral contact with the coefficients a tenth of it (the sidewinding preset's, below
+  // the tipping threshold): Newton on the symmetric part of the contact terms (the default,
+  // factored by Cholesky) converges to the steps the consistent, non-symmetric tangent (LU)
+  // takes on the same fixed steps: end displacements within 1e-7 of the largest one, Newton
+  // tolerance 1e-10.
+  const Scalar l = 0.1;
+  const HexMesh mesh = make_beam_mesh(l, 0.005, 0.005, 10, 2, 2);
+  DynamicLoads loads;
+  loads.gravity = g;
+  const Program ramp = std::make_shared<PiecewiseLinear>(std::vector<Scalar>{0, 0.05}, std::vector<Scalar>{0, 1});
+  loads.active_moments.emplace_back(mesh, std::make_shared<TravellingWave>(2e-3, 0.1, -0.1, 0.0, ramp));
+  for (ContactKind contact : {ContactKind::bilateral, ContactKind::unilateral}) {
+    NodeArray end[2];
+    for (bool symmetric : {true, false}) {
+      SimulationOptions options;
+      options.steps.adaptive = false;
+      options.steps.dt_max = 1e-3;
+      options.newton.residual_tolerance = 1e-10;
+      options.symmetric_contact = symmetric;
+      Simulation sim(mesh, NeoHookean(ElasticConstants(1.7e6, 0.48, 1.7e3)), ElementTechnology::stabilized,
+                     FloorSpec{RoughPlane(contact == ContactKind::bilateral ? snake : FrictionCoefficients{0.1, 0.15, 0.2},
+                                          1e-4, NormalPressure::weight, FrictionLaw::paper, AnisotropicForm::direction,
+                                          contact)},
+                     loads, options);
+      sim.initialize(nullptr, nullptr);
+      sim.advance(0.05);
+      end[symmetric] = sim.snapshot().displacement;
+    }
+    const Scalar largest = end[0].cwiseAbs().maxCoeff();
+    ASSERT_GT(largest, 1e-5);  // it moves
+    EXPECT_LE((end[1] - end[0]).cwiseAbs().maxCoeff(), 1e-7 * largest) << contact_kind_name(contact);
+  }
 }

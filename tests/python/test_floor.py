@@ -59,10 +59,15 @@ def test_config_floor_keys():
         parse_config(config({"side": 2.0}))
 
 
-def test_cholmod_is_refused_for_a_non_symmetric_tangent():
+def test_body_frame_friction_is_factored_by_cholesky_as_by_lu():
+    # Newton's matrix is the symmetric part of the body-frame tangent on the exact residual:
+    # CHOLMOD takes it, and its run ends where UMFPACK's does (1e-9 of the motion).
     bar = es.Beam(length=0.04, width=0.01, height=0.01, divisions=(4, 1, 1))
-    with pytest.raises(ValueError, match="'cholmod' needs a symmetric matrix, but body-frame"):
-        es.Simulation(bar, STIFF, es.RoughPlane(lateral=2.0), gravity=G).run(t_end=1e-3, linear_solver="cholmod")
+    ends = [es.Simulation(bar, STIFF, es.RoughPlane(lateral=2.0), gravity=G)
+            .run(t_end=5e-3, initial_velocity=(0.1, 0.0, 0.05), linear_solver=solver).displacements[-1]
+            for solver in ("cholmod", "umfpack")]
+    assert np.abs(ends[0]).max() > 1e-4
+    assert np.abs(ends[0] - ends[1]).max() <= 1e-9 * np.abs(ends[0]).max()
 
 
 @pytest.mark.parametrize("velocity, mu", [((0.0, 0.0, 0.1), 1.0), ((0.0, 0.0, -0.1), 1.5), ((0.1, 0.0, 0.0), 2.0)])

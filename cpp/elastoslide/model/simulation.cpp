@@ -8,6 +8,7 @@
 
 #include "elastoslide/contact/friction_iterate.hpp"
 #include "elastoslide/contact/penalty_contact.hpp"
+#include "elastoslide/contact/symmetric_damping.hpp"
 #include "elastoslide/error.hpp"
 #include "elastoslide/mesh/face_quadrature.hpp"
 #include "elastoslide/model/static_solver.hpp"
@@ -123,12 +124,12 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
   mass_entries_ = mass_;
   mass_entries_.prune(Scalar(0));
   tangent_ = model_->assembler().pattern();
-  // Body-frame friction (anisotropic_friction.hpp) and friction under a normal force that
-  // depends on the displacement (unilateral contact) make the step matrix non-symmetric.
-  const char* unsymmetric = !plane_                                       ? nullptr
-                            : plane_->body_frame()                        ? "body-frame (anisotropic) friction has a non-symmetric tangent"
-                            : plane_->contact == ContactKind::unilateral ? "friction on unilateral contact has a non-symmetric tangent"
-                                                                          : nullptr;
+  // Body-frame friction (anisotropic_friction.hpp) has a non-symmetric consistent tangent;
+  // Newton's matrix is then symmetric by the options' choice (symmetric_contact). Friction
+  // on unilateral contact lags its normal force (evaluate()), so it keeps the symmetry.
+  const char* unsymmetric = plane_ && plane_->body_frame() && !symmetric_contact_matrix()
+                                ? "body-frame (anisotropic) friction has a non-symmetric tangent"
+                                : nullptr;
   solver_ = make_linear_solver(unsymmetric ? unsymmetric_solver_kind(options_.linear_solver, unsymmetric)
                                            : options_.linear_solver);
   solver_->analyze(tangent_);
@@ -168,6 +169,10 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
 
 Simulation::~Simulation() = default;
 
+bool Simulation::symmetric_contact_matrix() const {
+  return options_.symmetric_contact && options_.integrator.scheme != TimeScheme::incremental && !consistent_tangent_;
+}
+
 void Simulation::set_up_unilateral_contact(const std::string& face_set) {
   // The default penalty: 100 E / h, h = √(area) of the smallest contact face (penalty_contact.hpp).
   Scalar smallest = INFINITY;
@@ -182,15 +187,18 @@ void Simulation::set_up_unilateral_contact(const std::string& face_set) {
   const std::size_t nc = contact_->nodes().size();
   for (std::size_t c = 0; c < nc; ++c) {
     const Index eq_y = dofs.equation(contact_->nodes()[c], 1);
-    const auto& eq = contact_equations_[c];
-    const auto slot = [&](Index row) { return row >= 0 && eq_y >= 0 ? model_->assembler().find_slot(row, eq_y) : -1; };
     normal_equations_.push_back(eq_y);
-    normal_slots_.push_back({slot(eq_y), slot(eq[0]), slot(eq[1])});
+    normal_slots_.push_back(eq_y >= 0 ? model_->assembler().find_slot(eq_y, eq_y) : -1);
     normal_stiffness_.push_back(k * contact_->areas()[c]);
   }
   unilateral_normal_.assign(nc, 0);
-  normal_slope_.assign(nc, 0);
   accepted_normal_.assign(nc, 0);
+}
+
+void Simulation::set_accepted_normals(const VecX& u, const LoadState& loads) {
+  if (accepted_normal_.empty()) return;
+  model_->displacement_from_free(u, loads, u_full_);
+  for (std::size_t c = 0; c < accepted_normal_.size(); ++c) accepted_normal_[c] = unilateral_normal(u_full_, c);
 }
 
 Scalar Simulation::unilateral_normal(const NodeArray& u, std::size_t c) const {
@@ -268,19 +276,23 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
       const Index n = contact_->nodes()[c];
       const NormalContact nc = penalty_normal(model_->mesh().nodes(n, 1) + u_full_(n, 1), normal_stiffness_[c]);
       unilateral_normal_[c] = nc.force;
-      normal_slope_[c] = nc.stiffness;
       if (normal_equations_[c] < 0) continue;
       residual[normal_equations_[c]] -= nc.force;
-      if (tangent) tangent->valuePtr()[normal_slots_[c][0]] += tangent_scale * nc.stiffness;
+      if (tangent) tangent->valuePtr()[normal_slots_[c]] += tangent_scale * nc.stiffness;
     }
   // "reaction": the constraint's reaction at the last accepted state (lagged one step, so
   // Newton's tangent stays consistent and the normal force cannot feed back within a step).
-  const std::vector<Scalar>& normal = unilateral ? unilateral_normal_
+  // Unilateral: friction under the normal forces of the state the step starts from (lagged
+  // one step, as Incremental Potential Contact lags them: Li et al., ACM TOG 39(4) 2020,
+  // §5.1), so that it does not couple to u_Y within the step: its tangent has no ∂N/∂u
+  // term, which made it non-symmetric and let Newton cycle where points open and close.
+  const std::vector<Scalar>& normal = unilateral ? accepted_normal_
                                       : plane_->normal_pressure == NormalPressure::weight ? weight_normal_
                                                                                           : reaction_normal_;
   last_normal_ = normal;
   last_damping_.resize(contact_->nodes().size());
   const bool body_frame = plane_->body_frame();
+  const bool symmetric = symmetric_contact_matrix();
   for (std::size_t c = 0; c < contact_->nodes().size(); ++c) {
     const Index node = contact_->nodes()[c];
     const Vec2 place = contact_position(u_full_, c);
@@ -309,6 +321,8 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
                        body_frame ? contact_axis(u_full_, c) : Vec2(0, 1));
     }
     last_damping_[c] = fr.damping;
+    // The isotropic law's damping is symmetric positive semi-definite already.
+    const Mat2 damping = symmetric && tangent && body_frame ? positive_symmetric_part(fr.damping) : fr.damping;
     const auto& eq = contact_equations_[c];
     for (int i = 0; i < 2; ++i) {
       if (eq[i] < 0) continue;
@@ -316,14 +330,9 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
       if (friction_force) (*friction_force)[eq[i]] = fr.force[i];
       if (!tangent) continue;
       for (int j = 0; j < 2; ++j)
-        if (eq[j] >= 0) tangent->valuePtr()[contact_slots_[c][2 * i + j]] += tangent_scale * velocity_scale * fr.damping(i, j);
+        if (eq[j] >= 0) tangent->valuePtr()[contact_slots_[c][2 * i + j]] += tangent_scale * velocity_scale * damping(i, j);
     }
-    // Unilateral: friction ∝ N(u_Y), so −∂f/∂u_Y = (f/N) k A on a closed point.
-    if (tangent && unilateral && normal[c] > 0)
-      for (int i = 0; i < 2; ++i)
-        if (normal_slots_[c][1 + i] >= 0)
-          tangent->valuePtr()[normal_slots_[c][1 + i]] += tangent_scale * fr.force[i] * normal_slope_[c] / normal[c];
-    if (!tangent || !body_frame) continue;
+    if (!tangent || !body_frame || symmetric) continue;
     // The axis turns with the body: −∂f/∂x_b = (−∂f/∂g) weight_b on the (X, Z) DOFs of b.
     const auto& stencil = contact_->axis_stencil(c);
     for (std::size_t k = 0; k < stencil.size(); ++k)
@@ -461,9 +470,9 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   v_ = model_->free_from_displacement(v0);
   const LoadState loads = loads_at(0);
   sample_friction_field(u_, loads, 0);
+  set_accepted_normals(u_, loads);
   if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the initial displacement inverts an element (det F <= 0)");
-  accepted_normal_ = unilateral_normal_;
   factor_mass_and_set_acceleration();
   if (contact_ && plane_->normal_pressure == NormalPressure::reaction) {
     // Start from the weight shares (the reaction at rest), then settle the reaction of
@@ -569,7 +578,7 @@ struct Simulation::NewmarkSystem {
     p.mass_scale = mass_scale;
     p.u = u;
     p.v = v;
-    p.reaction_normal = sim.reaction_normal_;
+    p.reaction_normal = sim.accepted_normal_.empty() ? sim.reaction_normal_ : sim.accepted_normal_;
     if (sim.iterating_) sim.drags_.accepted_drags(p.drag);
     else p.drag.clear();
     p.field_coefficients = sim.field_coefficients_;
@@ -843,8 +852,10 @@ void Simulation::step_jacobian(SparseMatrix& jacobian, std::vector<Mat2>& dampin
   const Scalar h = steps_.back().dt, w = 1 - p.alpha_f;
   if (jacobian.nonZeros() != model_->assembler().pattern().nonZeros()) jacobian = model_->assembler().pattern();
   VecX residual(u_.size());
-  require(evaluate(u_, v_, step_loads_, residual, &jacobian, w, p.gamma / (p.beta * h), nullptr),
-          "the accepted state inverts an element");
+  consistent_tangent_ = true;
+  const bool admissible = evaluate(u_, v_, step_loads_, residual, &jacobian, w, p.gamma / (p.beta * h), nullptr);
+  consistent_tangent_ = false;
+  require(admissible, "the accepted state inverts an element");
   add_mass(jacobian, (1 - p.alpha_m) / (p.beta * h * h));
   damping = last_damping_;
 }
@@ -868,6 +879,7 @@ void Simulation::restore(const SimulationState& s) {
     // Factor the tangent the run held, with the normal forces of its time ("reaction"
     // mode; set from the state below).
     reaction_normal_ = p.reaction_normal;
+    if (!accepted_normal_.empty()) accepted_normal_ = p.reaction_normal;  // unilateral: the step's lagged N_a
     VecX residual;
     if (!p.drag.empty()) {
       require(contact_ && p.drag.size() == contact_->nodes().size(), "the checkpoint's friction iterates are malformed");
@@ -909,6 +921,7 @@ void Simulation::restore(const SimulationState& s) {
     }
   }
   sample_friction_field(u_, loads, time_);  // the state's samples: a function of it
+  set_accepted_normals(u_, loads);             // likewise
   if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the checkpoint's displacement inverts an element");
   // The evaluation above is still needed (admissibility, N_a, the contact damping); the
@@ -919,7 +932,6 @@ void Simulation::restore(const SimulationState& s) {
     forces_ = s.forces;
     friction_ = s.friction;
   }
-  accepted_normal_ = unilateral_normal_;
   if (reaction) update_reaction_normal(u_, a_, loads);  // for the next step, as accept() does
   f_ext_ = model_->external_forces(model_->displacement_from_free(u_, loads), loads);
   f_active_ = model_->active_forces(model_->displacement_from_free(u_, loads), loads);

@@ -74,6 +74,14 @@ struct SimulationOptions {
   /// the paper law only); false: Newton on the displacements alone, the law evaluated at
   /// each iterate's velocity. Both converge to the same step.
   bool friction_iterates = true;
+  /// Newton's matrix keeps the symmetric part of the contact terms (the friction damping's
+  /// positive semi-definite symmetric part, without the couplings through the body's axis
+  /// and through the normal force of unilateral contact; symmetric_damping.hpp) on the
+  /// exact residual, so that body-frame friction and unilateral contact are factored by
+  /// Cholesky (the band, reused across steps) instead of LU; the converged step is the
+  /// same. false: the consistent, non-symmetric tangent and LU. The incremental scheme,
+  /// which takes no equilibrium iterations, always uses the consistent tangent.
+  bool symmetric_contact = true;
 };
 
 /// Energy account since the start [J]: numerical = external_work + active_work −
@@ -113,7 +121,7 @@ struct TangentPoint {
   Scalar load_time = 0;  ///< the loads' time [s]
   Scalar tangent_scale = 1, velocity_scale = 0, mass_scale = 0;  ///< s (K + c C) + m M
   VecX u, v;             ///< free DOFs
-  std::vector<Scalar> reaction_normal;  ///< N_a of "reaction" mode then (else unused)
+  std::vector<Scalar> reaction_normal;  ///< the friction's N_a then: "reaction" mode's or unilateral contact's (else unused)
   std::vector<Vec2> drag;  ///< the friction iterates' drags λ_a then [N] (empty: none)
   std::vector<FrictionCoefficients> field_coefficients;  ///< the friction field's samples then (empty: no field)
 };
@@ -245,6 +253,9 @@ private:
   void loads_at(Scalar t, LoadState& loads) const;
   bool evaluate(const VecX& u, const VecX& v, const LoadState& loads, VecX& residual,
                 SparseMatrix* tangent, Scalar tangent_scale, Scalar velocity_scale, VecX* friction_force);
+  /// Whether the contact terms of Newton's matrix are their symmetric part
+  /// (SimulationOptions::symmetric_contact) rather than the consistent tangent.
+  bool symmetric_contact_matrix() const;
   /// Solves one step of size h from the current state into the candidate (x_, vel_,
   /// acc_, g_, fric_); false if Newton failed or an element inverted (report.failure).
   bool newmark_step(Scalar h, NewtonReport& report);
@@ -290,6 +301,9 @@ private:
   void set_up_unilateral_contact(const std::string& face_set);
   /// N of contact point c at the full displacement u, unilateral contact [N].
   Scalar unilateral_normal(const NodeArray& u, std::size_t c) const;
+  /// Unilateral contact: the N_a of the state at the free displacement u, the friction's
+  /// normal forces for the step from it.
+  void set_accepted_normals(const VecX& u, const LoadState& loads);
 
   std::unique_ptr<Model> model_;
   /// The body's rotation about Y, by which a reused factor is turned with a spinning body
@@ -306,12 +320,11 @@ private:
   std::vector<std::vector<std::array<Index, 4>>> axis_slots_;  // per point, per axis-stencil node: its 2×2 slots
   std::vector<Scalar> weight_normal_;                    // N_a in "weight" mode
   std::vector<Scalar> reaction_normal_;                  // N_a in "reaction" mode, from the last accepted state
-  // Unilateral contact (empty otherwise): per point the Y equation, the slots (Y,Y), (X,Y),
-  // (Z,Y), the penalty k A_a [N/m]; N_a and ∂N_a/∂(−u_Y) at the last evaluation; N_a at the
-  // accepted state.
-  std::vector<Index> normal_equations_;
-  std::vector<std::array<Index, 3>> normal_slots_;
-  std::vector<Scalar> normal_stiffness_, unilateral_normal_, normal_slope_, accepted_normal_;
+  // Unilateral contact (empty otherwise): per point the Y equation, its diagonal slot, the
+  // penalty k A_a [N/m]; N_a at the last evaluation; N_a at the accepted state (the
+  // friction's normal force for the step from it).
+  std::vector<Index> normal_equations_, normal_slots_;
+  std::vector<Scalar> normal_stiffness_, unilateral_normal_, accepted_normal_;
 
   StepController controller_;
   Scalar size_ = 0;  // the body's largest extent [m]: the error tolerance's length
@@ -355,6 +368,7 @@ private:
   // (friction_field.hpp), a sweep's places and values (empty without a field).
   std::vector<FrictionCoefficients> field_coefficients_, field_sample_;
   std::vector<Vec2> field_places_;
+  bool consistent_tangent_ = false;  // step_jacobian(): the exact tangent whatever the options
   Index inverted_element_ = -1;      // the element that made the last inadmissible evaluation so
   std::function<void()> step_callback_;  // set_step_callback()
 };
