@@ -1,10 +1,11 @@
 // elastoslide_bench: timings of the element kernel, global assembly, CHOLMOD and whole
 // dynamic runs, printed as one JSON object on stdout (progress goes to stderr).
 //
-//   elastoslide_bench [--quick] [--out FILE] [--only SECTION[,SECTION...]]
+//   elastoslide_bench [--quick] [--out FILE] [--only SECTION[,SECTION...]] [--workloads W1,...] [--t-end T]
 //
 // --quick: tiny sizes and short runs (the test suite's smoke run); --out: also write the
-// JSON to FILE; --only: run only the named sections. Plain std::chrono wall-clock timing. See bench/README.md.
+// JSON to FILE; --only: run only the named sections; --workloads: only these workloads;
+// --t-end: each workload for at most T seconds. Plain std::chrono wall-clock timing. See bench/README.md.
 #include <dlfcn.h>
 #include <omp.h>
 #include <sys/resource.h>
@@ -883,7 +884,7 @@ double relative_history_difference(const std::vector<T>& run, const std::vector<
   return largest > floor ? difference / largest : std::numeric_limits<double>::quiet_NaN();
 }
 
-void workloads_section(Json& json, bool quick, int threads, const std::vector<std::string>& names) {
+void workloads_section(Json& json, bool quick, int threads, const std::vector<std::string>& names, double t_end) {
   omp_set_num_threads(threads);
   json.begin_object("workloads");
   std::ostringstream tolerance;  // as the value reads (std::to_string keeps 6 decimals)
@@ -898,7 +899,8 @@ void workloads_section(Json& json, bool quick, int threads, const std::vector<st
                           "where it applies (null where the reference's excursion is below 1e-6 of the body length, resp. 1e-3 rad).");
   json.begin_array("cases");
   for (const std::string& name : names) {
-    const workloads::Workload w = workloads::make(name, quick);
+    workloads::Workload w = workloads::make(name, quick);
+    w.t_end = std::min(w.t_end, t_end);
     const SimulationOptions defaults;
     SimulationOptions tight = defaults;
     tight.steps.tolerance = defaults.steps.tolerance / 100;
@@ -1071,10 +1073,10 @@ void control_section(Json& json, bool quick, int threads) {
 }
 
 constexpr const char* usage = "usage: elastoslide_bench [--quick] [--out FILE] [--only SECTION[,SECTION...]] "
-                              "[--workloads W1[,W2...]]\n"
+                              "[--workloads W1[,W2...]] [--t-end SECONDS]\n"
                               "sections: kernel, assembly (with cholmod), B1 (with B1_dt_check), B1_80x4x4, "
                               "scaling, B1_160x8x8, workloads, control; --workloads: which of W1-W9 the workloads "
-                              "section runs (all by default)";
+                              "section runs (all by default); --t-end: runs them for at most this long (shortened runs for the accuracy test)";
 const std::vector<std::string> section_names{"kernel",  "assembly",   "B1",       "B1_80x4x4",
                                              "scaling", "B1_160x8x8", "workloads", "control"};
 
@@ -1097,6 +1099,7 @@ int run(int argc, char** argv) {
   std::string out_file;
   std::vector<std::string> only = section_names;
   std::vector<std::string> cases = workloads::names;
+  double t_end = std::numeric_limits<double>::infinity();
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     if (arg == "--quick") {
@@ -1107,6 +1110,9 @@ int run(int argc, char** argv) {
       only = split_list(argv[++k], section_names, "section");
     } else if (arg == "--workloads" && k + 1 < argc) {
       cases = split_list(argv[++k], workloads::names, "workload");
+    } else if (arg == "--t-end" && k + 1 < argc) {
+      t_end = std::stod(argv[++k]);
+      if (!(t_end > 0)) throw std::invalid_argument("--t-end must be a positive time [s]; " + std::string(usage));
     } else if (arg == "-h" || arg == "--help") {
       std::cout << usage << "\n";
       return 0;
@@ -1133,7 +1139,7 @@ int run(int argc, char** argv) {
   if (wanted("B1_80x4x4") && !quick) b1_80x4x4_section(json, default_threads);
   if (wanted("scaling")) scaling_section(json, quick, default_threads);
   if (wanted("B1_160x8x8") && !quick) section_refinement_section(json, default_threads);
-  if (wanted("workloads")) workloads_section(json, quick, default_threads, cases);
+  if (wanted("workloads")) workloads_section(json, quick, default_threads, cases, t_end);
   if (wanted("control")) control_section(json, quick, default_threads);
   machine_section(json, load_at_start, seconds_since(start));
   json.end_object();

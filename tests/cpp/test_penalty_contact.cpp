@@ -12,6 +12,7 @@
 
 #include "elastoslide/contact/penalty_contact.hpp"
 #include "elastoslide/error.hpp"
+#include "elastoslide/loads/moment_field.hpp"
 #include "elastoslide/mesh/box_mesh.hpp"
 #include "elastoslide/model/simulation.hpp"
 
@@ -362,4 +363,32 @@ TEST(UnilateralContact, NewtonConvergesQuadraticallyWithFrictionOnThePenalty) {
   ASSERT_GE(r.size(), peak + 3);
   EXPECT_LE(r[peak + 1], 1e-5 * r[peak]);
   EXPECT_LE(r[peak + 2], 1e-12 * r[peak]);
+}
+
+TEST(UnilateralContact, AStepThatCannotConvergeNamesThePointsThatCycle) {
+  // The snake's in-plane muscle wave on the tipping floor (unilateral, μ_lat = 2 > B/(2H) =
+  // 0.5; the bench's W9) with a smallest step of 5e-5 s: near t = 0.047 s, where sections tip
+  // onto their edges, Newton stagnates on the points that open and close and come to rest,
+  // and the run stops with a SolverError that names them and the states they flip between.
+  const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 40, 2, 2);
+  DynamicLoads loads;
+  loads.gravity = g;
+  const Program ramp = std::make_shared<PiecewiseLinear>(std::vector<Scalar>{0, 0.25}, std::vector<Scalar>{0, 1});
+  loads.active_moments.emplace_back(mesh, std::make_shared<TravellingWave>(2e-3, 0.5, -0.1, 0.0, ramp));
+  SimulationOptions options;
+  options.steps.dt_min = 5e-5;
+  const RoughPlane floor(FrictionCoefficients{1.0, 1.5, 2.0}, 1e-4, NormalPressure::weight, FrictionLaw::paper,
+                         AnisotropicForm::direction, ContactKind::unilateral, 0);
+  Simulation sim(mesh, NeoHookean(ElasticConstants(1.7e6, 0.48, 1.7e3)), ElementTechnology::stabilized,
+                 FloorSpec{floor}, loads, options);
+  sim.initialize(nullptr, nullptr);
+  try {
+    sim.advance(0.1);
+    FAIL() << "the tipping floor was expected to stop the run (it converged: time to revisit this test)";
+  } catch (const SolverError& e) {
+    const std::string what = e.what();
+    std::cout << "[cycling] " << what << "\n";
+    EXPECT_NE(what.find("contact points changed state 4 or more times within Newton: point "), std::string::npos)
+        << what;
+  }
 }

@@ -580,3 +580,44 @@ TEST(SymmetricContactMatrix, TakesTheConsistentTangentsSteps) {
     EXPECT_LE((end[1] - end[0]).cwiseAbs().maxCoeff(), 1e-7 * largest) << contact_kind_name(contact);
   }
 }
+
+TEST(EnergyBalance, BodyFrameAndUnilateralFloorsBalanceToSecondOrder) {
+  // The muscle-wave gait of the test above on the snake floor (bilateral, body frame) and on
+  // unilateral contact (a tenth of its coefficients), with the trapezoidal rule (no numerical
+  // damping) at fixed steps: strain + kinetic + friction dissipation = active work (+ the
+  // floor's normal force work on unilateral contact) up to the remainder, below 1e-3 of the
+  // active work at 5e-4 s, and falling at least 2.5× when the step is halved (second order:
+  // 4×; measured 2.1e-5 -> 5.3e-6 bilateral, 2.3e-4 -> 6.7e-5 unilateral). The unilateral
+  // friction's lagged normal force keeps the account: its work is that of the forces applied.
+  const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 10, 2, 2);
+  DynamicLoads loads;
+  loads.gravity = g;
+  const Program ramp = std::make_shared<PiecewiseLinear>(std::vector<Scalar>{0, 0.05}, std::vector<Scalar>{0, 1});
+  loads.active_moments.emplace_back(mesh, std::make_shared<TravellingWave>(2e-3, 0.1, -0.1, 0.0, ramp));
+  for (ContactKind contact : {ContactKind::bilateral, ContactKind::unilateral}) {
+    Scalar remainder[2];
+    for (int k = 0; k < 2; ++k) {
+      SimulationOptions options;
+      options.integrator = trapezoidal();
+      options.steps.adaptive = false;
+      options.steps.dt_max = 5e-4 / (1 << k);
+      options.newton.residual_tolerance = 1e-10;
+      Simulation sim(mesh, NeoHookean(ElasticConstants(1.7e6, 0.48, 1.7e3)), ElementTechnology::stabilized,
+                     FloorSpec{RoughPlane(contact == ContactKind::bilateral ? snake : FrictionCoefficients{0.1, 0.15, 0.2},
+                                          1e-4, NormalPressure::weight, FrictionLaw::paper, AnisotropicForm::direction,
+                                          contact)},
+                     loads, options);
+      sim.initialize(nullptr, nullptr);
+      sim.advance(0.1);
+      const Energies& e = sim.snapshot().energy;
+      ASSERT_GT(e.active_work, 0);
+      ASSERT_GT(e.friction_dissipation, 0);
+      remainder[k] = std::abs(e.numerical) / e.active_work;
+      std::cout << "[energy, " << contact_kind_name(contact) << "] dt " << options.steps.dt_max << ": W_a "
+                << e.active_work << " J, W_ext " << e.external_work << " J, D " << e.friction_dissipation
+                << " J, |remainder| / W_a = " << remainder[k] << "\n";
+    }
+    EXPECT_LT(remainder[0], 1e-3) << contact_kind_name(contact);
+    EXPECT_LT(remainder[1], remainder[0] / 2.5) << contact_kind_name(contact);
+  }
+}

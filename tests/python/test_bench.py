@@ -120,7 +120,7 @@ def test_scaling(report):
 
 def test_workloads(report):
     cases = {c["name"]: c for c in report["workloads"]["cases"]}
-    assert set(cases) == {"W1", "W2", "W3", "W4", "W5", "W6", "W7"}
+    assert set(cases) == {f"W{k}" for k in range(1, 10)}
     for name, c in cases.items():
         assert c["completed"] and c["reference_completed"], name
         for key in ("wall_seconds", "steps", "newton_iterations", "factorizations", "min_step", "max_step"):
@@ -155,7 +155,16 @@ def test_workloads_mirror_the_presets(report):
     assert (wave["amplitude"], wave["period"], wave["wavelength"]) == (w7["amplitude"], w7["period"], w7["wavelength"])
     floor = snake.source["floor"]
     assert (floor["forward"], floor["backward"], floor["lateral"]) == (w7["forward"], w7["backward"], w7["lateral"])
-    for preset in (program_i, gait, snake):  # the defaults, as the bench runs them
+    lifting = load_config(examples / "snake_lifting.toml")
+    w8 = cases["W8"]
+    assert lifting.material.young == w8["young"] and lifting.run["t_end"] == w8["t_end_preset"]
+    wave, lift = (load["moment"] for load in lifting.source["loads"])
+    assert (wave["amplitude"], wave["period"], wave["wavelength"]) == (w8["amplitude"], w8["period"], w8["wavelength"])
+    assert (lift["amplitude"], lift["period"], lift["wavelength"]) == (w8["lift_amplitude"], w8["period"], w8["wavelength"])
+    floor = lifting.source["floor"]
+    assert (floor["forward"], floor["backward"], floor["lateral"]) == (w8["forward"], w8["backward"], w8["lateral"])
+    assert floor["contact"] == "unilateral"
+    for preset in (program_i, gait, snake, lifting):  # the defaults, as the bench runs them
         assert set(preset.run) >= {"tolerance", "dt"} and preset.run["dt"] is None
         assert preset.run["tolerance"] == es.simulation.DEFAULTS.tolerance
         assert preset.simulation["integrator"] == es.simulation.DEFAULTS.integrator

@@ -297,6 +297,7 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
     const Index node = contact_->nodes()[c];
     const Vec2 place = contact_position(u_full_, c);
     const Vec2 vc = contact_velocity(v, c);
+    state_changes_.record(c, contact_state(*plane_, unilateral ? model_->mesh().nodes(node, 1) + u_full_(node, 1) : 0, vc));
     ContactPointFriction fr;
     if (iterating_) {
       const auto& eq = contact_equations_[c];
@@ -621,6 +622,7 @@ bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
   const bool reusable = held > 0 && std::abs(held * held / (h * h) - 1) <= options_.newton.reuse_contraction;
   inverted_element_ = -1;
   start_friction_iterates(friction_, midpoint ? 0.5 * system.cm : (1 - p.alpha_m) * system.cm);
+  if (contact_) state_changes_.start(contact_->nodes().size());
   newton_solve(system, x_, tangent_, *solver_, reference, options_.newton, reusable, report, newton_work_);
   const bool iterated = iterating_;
   iterating_ = false;
@@ -818,6 +820,8 @@ void Simulation::step_until(Scalar t_end, bool over, Scalar end) {
       std::string cause = report.failure;
       if (report.inadmissible && inverted_element_ >= 0)
         cause = "element " + std::to_string(inverted_element_) + " inverts (det F <= 0): " + cause;
+      const std::string cycling = contact_ ? state_changes_.summary(contact_->nodes()) : "";
+      if (!cycling.empty()) cause += "; " + cycling;
       throw SolverError("no step from t = " + seconds(time_) + " s converged: the step was cut " +
                             std::to_string(rejections) + " times from " + seconds(first_try) +
                             " s to below dt_min = " + seconds(options_.steps.dt_min) + " s; last cause: " + cause,

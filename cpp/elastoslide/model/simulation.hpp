@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "elastoslide/contact/contact_state_changes.hpp"
 #include "elastoslide/contact/friction_iterate.hpp"
 #include "elastoslide/contact/rough_plane.hpp"
 #include "elastoslide/loads/time_program.hpp"
@@ -369,6 +370,7 @@ private:
   std::vector<FrictionCoefficients> field_coefficients_, field_sample_;
   std::vector<Vec2> field_places_;
   bool consistent_tangent_ = false;  // step_jacobian(): the exact tangent whatever the options
+  ContactStateChanges state_changes_;  // the contact points' states over a step's Newton evaluations
   Index inverted_element_ = -1;      // the element that made the last inadmissible evaluation so
   std::function<void()> step_callback_;  // set_step_callback()
 };
