@@ -54,9 +54,16 @@ class RoughPlane:
         (snakes: 1 : 1.5 : 2 roughly). Each defaults to ``mu``.
     form : {"direction", "per_axis"}
         ``"direction"``: the law above, isotropic when the three coefficients are equal.
+        It is the split PyElastica's current rod-plane contact makes
+        (``RodPlaneContactWithAnisotropicFriction``, and ``AnisotropicFrictionalPlane``
+        since it calls the same kernel, ``_calculate_contact_forces_rod_plane_with_anisotropic_friction``):
+        the *unit* total slip velocity split into axial and sideways parts, each part
+        times its own coefficient.
         ``"per_axis"``: each body-frame component regularized on its own,
-        f = −N [μ_lat φ_ε(v·n) n + μ_long φ_ε(v·t) t] (as rod simulators do); not
-        isotropic even with equal coefficients (√2 μ N sliding at 45° to the axis).
+        f = −N [μ_lat φ_ε(v·n) n + μ_long φ_ε(v·t) t], as early PyElastica releases did
+        (``elastica.interaction.anisotropic_friction``: ``sign`` of each component
+        apart); not isotropic even with equal coefficients (√2 μ N sliding at 45° to the
+        axis).
 
     contact : {"bilateral", "unilateral"}
         ``"bilateral"`` (the paper): the bottom face stays on the plane, u_Y = 0 there.

@@ -9,9 +9,13 @@
 /// - direction (default): the paper's regularized direction ŭ = Φ_ε(v) of (3.5), split
 ///   on the body frame:  f = −N [μ_lat (ŭ·n) n + μ_long (ŭ·t) t]
 ///   = −N [μ_lat ŭ + (μ_long − μ_lat)(ŭ·t) t].  With equal coefficients this is the
-///   isotropic law −μ N Φ_ε(v) exactly.
-/// - per_axis: each body-frame component regularized on its own, as common rod
-///   simulators do:  f = −N [μ_lat φ_ε(v·n) n + μ_long φ_ε(v·t) t],  φ_ε the scalar
+///   isotropic law −μ N Φ_ε(v) exactly. PyElastica's current rod-plane contact splits
+///   the same way (RodPlaneContactWithAnisotropicFriction, and AnisotropicFrictionalPlane
+///   through the same kernel, _calculate_contact_forces_rod_plane_with_anisotropic_friction:
+///   the unit total slip velocity's axial and sideways parts, each times its coefficient).
+/// - per_axis: each body-frame component regularized on its own, as early PyElastica
+///   releases did (elastica.interaction.anisotropic_friction: the sign of each component
+///   apart):  f = −N [μ_lat φ_ε(v·n) n + μ_long φ_ε(v·t) t],  φ_ε the scalar
 ///   (3.5). It is not isotropic even with equal coefficients: sliding at 45° to the axis
 ///   well above ε its resultant is √2 μ N, along (−1, −1)/√2 in the body frame, where
 ///   the direction form gives μ N against the velocity.
