@@ -49,16 +49,20 @@ def floating_wave_run(integrator):
                                       envelope=es.programs.PiecewiseLinear([0, 0.02], [0, 1]))
     sim = es.Simulation(beam(), es.StVenantKirchhoff(**PAPER), None, [es.ActiveMoment(wave)], gravity=0.0,
                         integrator=integrator)
-    # Momentum is conserved by the converged steps: solve them tightly.
-    return sim.run(t_end=0.05, dt=1e-3, output_interval=5e-3, tolerance=1e-12)
+    # Momentum is conserved by the converged steps: Newton solves them tightly (to 1e-12 of
+    # the force scale) on the default step control's steps (~400 with the midpoint rule;
+    # `tolerance=1e-12`, the step error's tolerance, would take 50,000).
+    res = sim.run(t_end=0.05, dt=1e-3, output_interval=5e-3, newton_tolerance=1e-12)
+    assert len(res.step_dt) < 1000
+    return res
 
 
 def test_active_moment_keeps_a_floating_body_in_place():
     res = floating_wave_run("midpoint")
     assert np.abs(res.displacements[:, :, 0]).max() > 1e-3 * 0.1  # it bends
     np.testing.assert_allclose(res.com, res.com[:1].repeat(len(res.time), 0), rtol=0, atol=1e-12)
-    # Midpoint rule: angular momentum exact (measured 5e-17 kg·m²/s with Newton to 1e-12; the trapezoidal
-    # rule gives 6e-11 here).
+    # Midpoint rule: angular momentum exact (measured 3.5e-16 kg·m²/s with Newton to 1e-12; 8.8e-13 with
+    # Newton at its default 1e-6; the trapezoidal rule gives 4.9e-12 here).
     assert np.abs(res.angular_momentum).max() < 1e-13
 
 
@@ -67,7 +71,7 @@ def test_muscle_work_goes_into_kinetic_and_strain_energy():
     e = res.energy
     assert e["active_work"][-1] > 0
     assert e["external_work"][-1] == 0.0
-    # Measured remainder 2.7e-6 of the muscle work.
+    # Measured remainder 2.7e-7 of the muscle work (184 steps).
     assert abs(e["active_work"][-1] - (e["kinetic"][-1] + e["strain"][-1] - e["strain"][0])) < 1e-4 * e["active_work"][-1]
 
 
@@ -112,7 +116,13 @@ def test_active_moment_about_x_lifts_a_floating_body_out_of_the_plane():
 
     def bend(loads):
         sim = es.Simulation(beam(), es.StVenantKirchhoff(**PAPER), None, loads, gravity=0.0, integrator="midpoint")
-        return sim.run(t_end=0.03, dt=1e-3, output_interval=0.03, tolerance=1e-12)
+        # The two runs are compared to 5 %: each Δt-converged, with the step error's tolerance
+        # at 1/100 of the default (~350 steps; at the default the lift at 0.03 s is 3 % off the
+        # converged one, and the comparison fails), and Newton solved tightly.
+        res = sim.run(t_end=0.03, dt=1e-3, output_interval=0.03, tolerance=es.simulation.DEFAULTS.tolerance / 100,
+                      newton_tolerance=1e-12)
+        assert len(res.step_dt) < 1000
+        return res
 
     lift = bend([es.ActiveMoment(ramp, axis="X")])
     y, z = lift.positions[-1, :, 1], beam().nodes[:, 2]

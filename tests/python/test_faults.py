@@ -4,6 +4,7 @@ keeps. A row's test fails if the behaviour regresses."""
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -182,13 +183,25 @@ def torqued(moment, **options):
     return es.Simulation(BODY, SVK, es.RoughPlane(), loads=[es.EndTorque("tail", moment)], **options)
 
 
+def newton_cuts(message: str) -> tuple:
+    """(cuts, first attempt [s], last cause) from a SolverError's message."""
+    found = re.search(r"the step was cut (\d+) times from (\S+) s to below dt_min = \S+ s; last cause: (.*)$", message)
+    assert found, message
+    return int(found[1]), float(found[2]), found[3]
+
+
 def test_newton_divergence_is_a_solver_error_keeping_the_results(tmp_path):
-    # One Newton iteration allowed and no room to cut: the first step fails.
+    # One Newton iteration allowed, to a residual of 1e-14 of the force scale: no step
+    # converges, and the step control halves the step from its first attempt (the error
+    # estimate's, 9e-5 s) down to dt_min on Newton's failures. (A step error
+    # `tolerance=1e-14` would instead start the steps at dt_min: one cut, no halving.)
     with pytest.raises(es.SolverError) as info:
-        torqued(5e-3).run(t_end=0.01, dt=1e-3, max_iterations=1, tolerance=1e-14, dt_min=0.5e-6,
+        torqued(5e-3).run(t_end=0.01, dt=1e-3, max_iterations=1, newton_tolerance=1e-14, dt_min=0.5e-6,
                           out=tmp_path / "run.h5")
     error = info.value
     assert error.time == 0.0 and len(error.residuals) >= 1
+    cuts, first, cause = newton_cuts(str(error))
+    assert cause == "no convergence in 1 iterations" and first > 100 * 0.5e-6 and cuts >= 5
     assert error.results.state == "failed" and error.results.time.tolist() == [0.0]
     back = es.Results.load(tmp_path / "run.h5")
     assert back.state == "failed" and back.message == str(error) and back.time.tolist() == [0.0]

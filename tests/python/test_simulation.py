@@ -103,13 +103,17 @@ def test_bad_inputs_are_named():
 
 
 def test_failure_keeps_the_computed_results():
-    # One Newton iteration allowed and no room to cut: the run fails at its first step
-    # and the error carries the results up to there (the initial state).
+    # One Newton iteration allowed, to a residual of 1e-14 of the force scale: every step
+    # fails, the step is halved down to dt_min (Newton's failure each time, not the step
+    # error control's) and the run fails at its first step; the error carries the results
+    # up to there (the initial state).
     body = es.Beam(divisions=(10, 2, 2))
     material = es.StVenantKirchhoff(young=1.7e8, poisson=0.48, density=1.7e3)
     sim = es.Simulation(body, material, floor=es.RoughPlane(), loads=[es.EndTorque("tail", 5e-3)])
-    with pytest.raises(es.SolverError) as info:
-        sim.run(t_end=0.01, dt=1e-3, max_iterations=1, tolerance=1e-14, dt_min=0.5e-6)
+    with pytest.raises(es.SolverError, match=r"cut \d+ times .* last cause: no convergence in 1 iterations") as info:
+        sim.run(t_end=0.01, dt=1e-3, max_iterations=1, newton_tolerance=1e-14, dt_min=0.5e-6)
+    cuts = int(re.search(r"cut (\d+) times", str(info.value))[1])
+    assert cuts >= 5  # halved from the first attempt (the error estimate's), not started at dt_min
     partial = info.value.results
     assert partial.interrupted and partial.time[0] == 0.0 and partial.positions.shape[0] >= 1
 
