@@ -1,6 +1,7 @@
 // Body-frame friction (contact/anisotropic_friction.hpp): the isotropic case is the paper's
 // law, the velocity and axis parts of the tangent match central differences of the force,
-// the per-axis form's √2 at 45°, the smooth forward/backward switch, named errors.
+// the per-axis form's √2 at 45°, both forms against the rod simulators' kinetic friction,
+// the smooth forward/backward switch, named errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -116,6 +117,34 @@ TEST(AnisotropicFriction, PerAxisFormIsSqrt2AtFortyFiveDegrees) {
   // The per-axis form depends on the axis even with equal coefficients.
   const RoughPlane plane(equal, eps, NormalPressure::weight, FrictionLaw::paper, AnisotropicForm::per_axis);
   EXPECT_TRUE(plane.body_frame());
+}
+
+TEST(AnisotropicFriction, FormsAreTheRodSimulatorsKineticFriction) {
+  // Well above ε in both body-frame components, the two forms are the kinetic friction
+  // of PyElastica's rod-plane contacts, written out here from their formulas (t the
+  // axis, n across it, û = v/|v|, μ_long by the sign of v·t):
+  //  - direction = its current kernel (_calculate_contact_forces_rod_plane_with_anisotropic_friction,
+  //    behind RodPlaneContactWithAnisotropicFriction and AnisotropicFrictionalPlane):
+  //    the unit total slip velocity split on the axes, f = −N [μ_long (û·t) t + μ_lat (û·n) n];
+  //  - per_axis = its early anisotropic_friction: each component's sign on its own,
+  //    f = −N [μ_long sign(v·t) t + μ_lat sign(v·n) n].
+  for (const Vec2& axis : axes())
+    for (Scalar angle : {0.3, 1.9, -2.7, 3.0, -1.0}) {
+      const Vec2 v = 1000 * eps * Vec2(std::cos(angle), std::sin(angle));  // 0.1 m/s
+      const Vec2 t = axis.normalized(), n(t[1], -t[0]), u = v.normalized();
+      ASSERT_GT(std::min(std::abs(v.dot(t)), std::abs(v.dot(n))), 2 * eps);  // both components saturated
+      const Scalar mu_long = v.dot(t) > 0 ? snake.forward : snake.backward;
+      const Vec2 unit_split = -normal * (mu_long * u.dot(t) * t + snake.lateral * u.dot(n) * n);
+      const Vec2 signs = -normal * (mu_long * std::copysign(1.0, v.dot(t)) * t +
+                                    snake.lateral * std::copysign(1.0, v.dot(n)) * n);
+      for (FrictionLaw law : {FrictionLaw::paper, FrictionLaw::smooth}) {
+        const Vec2 direction = body_frame_friction(law, AnisotropicForm::direction, snake, normal, eps, v, axis).force;
+        const Vec2 per_axis = body_frame_friction(law, AnisotropicForm::per_axis, snake, normal, eps, v, axis).force;
+        EXPECT_LT((direction - unit_split).norm(), 1e-12 * normal);
+        EXPECT_LT((per_axis - signs).norm(), 1e-12 * normal);
+        EXPECT_GT((direction - signs).norm(), 0.1 * normal);  // the two forms differ off the axes
+      }
+    }
 }
 
 TEST(AnisotropicFriction, LongitudinalCoefficientSwitchesSmoothlyOverEpsilon) {
