@@ -290,9 +290,10 @@ TEST(PaperLikeRun, EnergyBalanceWithFriction) {
   const Scalar e0 = r.start.energy.kinetic + r.start.energy.strain;
   ASSERT_GT(e.external_work, 0);
   // The trapezoidal rule has no numerical damping; its remainder is the O(Δt²) energy error
-  // of the nonlinear elastic forces, large here because stuck nodes chatter (1.15e-3 of
-  // W_ext at Δt = 2 ms with Newton converged to the force scale; the 6.8e-5 measured
-  // before came from a Newton tolerance scaled by the predictor's residual).
+  // of the nonlinear elastic forces, large here because stuck nodes chatter (1.40e-3 of
+  // W_ext = 0.0227 J, i.e. 3.2e-5 J, at Δt = 2 ms with Newton converged to the force scale;
+  // the 6.8e-5 measured before came from a Newton tolerance scaled by the predictor's
+  // residual). Asserted: 2e-3 of W_ext.
   EXPECT_LT(std::abs(e.numerical) / e.external_work, 2e-3);
   std::cout << "[energy, friction] W_ext " << e.external_work << " J, D " << e.friction_dissipation << " J, K + U - U0 "
             << e.kinetic + e.strain - e0 << " J, |remainder| / W_ext = " << std::abs(e.numerical) / e.external_work << "\n";
@@ -314,8 +315,10 @@ TEST(PaperLikeRun, ConvergesInTimeStep) {
   std::cout << "[convergence dt 4,2,1,0.5 ms, HHT -0.3] CoM travel " << travel << " m, differences " << d1 << ", " << d2
             << ", " << d3 << " m, observed orders " << std::log2(d1 / d2) << ", " << std::log2(d2 / d3) << "\n";
   // A converging sequence (its observed order is irregular: the stick phases' stiff friction
-  // drag, time constant ~1e-5 s, is unresolved at these steps; measured 0.35, 2.5) whose
-  // extrapolated error d3 r/(1 − r), r = d3/d2, is below 10 % of the travel.
+  // drag, time constant ~1e-5 s, is unresolved at these steps; measured differences 2.1e-6,
+  // 1.7e-6, 2.8e-7 m on a 6.2e-5 m travel, orders 0.34 and 2.57, so not close to each
+  // other, and not asserted to be) whose extrapolated error d3 r/(1 − r), r = d3/d2, is
+  // below 10 % of the travel (measured 5.7e-8 m).
   const Scalar order1 = std::log2(d1 / d2), order2 = std::log2(d2 / d3), ratio = d3 / d2;
   EXPECT_GT(order1, 0.25);
   EXPECT_GT(order2, 0.25);
@@ -377,9 +380,10 @@ TEST(PaperLikeRun, IncrementalSchemeDriftsFromNewton) {
             << paper_scheme.end.energy.numerical << " J vs Newton " << newton.end.energy.numerical << " J (W_ext "
             << newton.end.energy.external_work << " J)\n";
   // Without equilibrium iterations the state drifts from Newton's by far more than
-  // Newton's tolerance moves it (1e-12 m) yet stays bounded (below l/10), and its energy
-  // account stays below 1 % of W_ext (measured −2.7e-5 J, of the order of the trapezoidal
-  // rule's own energy error here, 2.6e-5 J).
+  // Newton's tolerance moves it (1e-12 m; measured 1.8e-4 m) yet stays bounded (below
+  // l/10), and its energy account stays below 1 % of W_ext (measured −2.7e-5 J: of the
+  // order of, and no larger than, the trapezoidal rule's own energy error with Newton
+  // here, +3.2e-5 J, so a remainder "> 5 × Newton's" does not hold and is not asserted).
   const Scalar w_ext = newton.end.energy.external_work;
   EXPECT_GT(drift, 1e-6);
   EXPECT_LT(drift, 1e-2);
