@@ -23,7 +23,7 @@ from .loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
 from .mesh import Beam, HexMesh
 from .results import Results
 from .simulation import Simulation
-from .specification import CheckpointMismatch
+from .specification import CheckpointMismatch, NothingToResume
 from .statics import StaticResult, solve_static
 from .study import Parameter, Study
 from .study_file import load_study
@@ -41,6 +41,7 @@ __all__ = [
     "HexMesh",
     "NeoHookean",
     "NodalForce",
+    "NothingToResume",
     "Parameter",
     "Results",
     "RoughPlane",

@@ -12,10 +12,17 @@ from .floor import RoughPlane
 from .loads import ActiveMoment, NodalForce, Torque
 from .mesh import HexMesh
 from .results import Results
-from .specification import check_resume, specification
+from .specification import NothingToResume, check_resume, specification
 
 # The package's run options; every default is the core's (cpp/elastoslide/model/simulation.hpp).
 DEFAULTS = _core.SimulationOptions()
+
+
+def landing_tolerance(t: float) -> float:
+    """Times within this of `t` [s] are `t`: the core's step loop lands on a target once
+    it is within 1e-12 max(1, |t|) (Simulation::step_until), so a resume or an output
+    within it of the checkpoint would take no step."""
+    return 1e-12 * max(1.0, abs(t))
 
 
 class Simulation:
@@ -141,6 +148,9 @@ class Simulation:
             specification must equal this simulation's (same body, element, clamp,
             material, loads, gravity, floor and integrator), else
             :class:`~elastoslide.specification.CheckpointMismatch` names what differs.
+            A `t_end` not after the checkpoint's time (the time of the file's last output,
+            to within the core's landing tolerance 1e-12 max(1, t)) is refused, always,
+            with :class:`~elastoslide.specification.NothingToResume`.
         adaptive : bool
             False: fixed steps of `dt` (for Δt studies), without error control.
         newton_tolerance : float
@@ -203,14 +213,15 @@ class Simulation:
             # The checkpoint is the state of the step that covered its output (older files:
             # the output's own state).
             resumed_at = float(checkpoint.get("output_time", checkpoint["time"]))
-            if not t_end > resumed_at + 1e-12:
-                raise ValueError(f"t_end = {t_end!r} s is not after the checkpoint of {resume} at "
-                                 f"t = {resumed_at!r} s: nothing to resume")
+            if not t_end > resumed_at + landing_tolerance(resumed_at):
+                raise NothingToResume(f"t_end = {t_end!r} s is not after the checkpoint of {resume} at "
+                                      f"t = {resumed_at!r} s: nothing to resume")
             sim.restore(checkpoint)
         start = resumed_at if resume is not None else sim.time
 
         count = int(math.ceil(t_end / output_interval - 1e-9))
-        times = [t for t in (min(t_end, (k + 1) * output_interval) for k in range(count)) if t > start + 1e-12]
+        times = [t for t in (min(t_end, (k + 1) * output_interval) for k in range(count))
+                 if t > start + landing_tolerance(start)]
         snapshots = [sim.snapshot_at(start)]
         writer = None
         if out is not None:

@@ -37,6 +37,11 @@ class CheckpointMismatch(ValueError):
     part of the specification (model, material, loads, floor, integrator) that differs."""
 
 
+class NothingToResume(ValueError):
+    """A resume to a `t_end` not after the checkpoint's time: the resumed run would take
+    no step. The message names both times."""
+
+
 def _digest(array) -> str:
     a = np.ascontiguousarray(array)
     return hashlib.sha256(str(a.dtype).encode() + str(a.shape).encode() + a.tobytes()).hexdigest()[:16]

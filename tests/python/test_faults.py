@@ -3,6 +3,7 @@ gives the named error (or the named result state) the table promises, with what 
 keeps. A row's test fails if the behaviour regresses."""
 
 import json
+import math
 import os
 import re
 import signal
@@ -251,11 +252,21 @@ def test_ctrl_c_returns_the_results_so_far_as_interrupted(tmp_path):
     assert es.Results.load(tmp_path / "run.h5").state == "interrupted"
 
 
+def assert_resumed_as_uninterrupted(resumed, full):
+    """Every output of `resumed` equals the uninterrupted run's at its time (1e-10 relative)."""
+    at = np.searchsorted(full.time, resumed.time - 1e-12)
+    np.testing.assert_allclose(full.time[at], resumed.time, rtol=0, atol=1e-12)
+    for name in ("displacements", "velocities"):
+        reference = getattr(full, name)[at]
+        assert np.abs(getattr(resumed, name) - reference).max() < 1e-10 * np.abs(reference).max(), name
+
+
 KILLED_RUN = textwrap.dedent("""
     import math, os, signal, sys
     import elastoslide as es
 
     mode, path, out = sys.argv[1], sys.argv[2], sys.argv[3]
+    dt, output_interval = (None if sys.argv[4] == "none" else float(sys.argv[4])), float(sys.argv[5])
 
     def moment(t):
         if mode == "killed" and t > 0.0251:
@@ -265,17 +276,25 @@ KILLED_RUN = textwrap.dedent("""
     body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(10, 1, 1))
     sim = es.Simulation(body, es.StVenantKirchhoff(young=1.7e8, poisson=0.48, density=1.7e3), es.RoughPlane(),
                         loads=[es.EndTorque("tail", moment)], integrator="hht", alpha=-0.3)
-    sim.run(t_end=0.04, dt=1e-3, output_interval=0.005, out=out, resume=path if mode == "resume" else None)
+    sim.run(t_end=0.04, dt=dt, output_interval=output_interval, out=out, resume=path if mode == "resume" else None)
     """)
 
 
-def test_kill_9_leaves_a_running_file_that_resumes_to_the_uninterrupted_result(tmp_path):
+def killed_run(tmp_path, dt, output_interval):
+    """A runner of KILLED_RUN in a subprocess: (mode, out file, resume file) -> CompletedProcess."""
     script = tmp_path / "run.py"
     script.write_text(KILLED_RUN)
 
     def run(mode, out, resume="-"):
-        return subprocess.run([sys.executable, str(script), mode, str(resume), str(tmp_path / out)],
-                              capture_output=True, text=True, timeout=120)
+        return subprocess.run([sys.executable, str(script), mode, str(resume), str(tmp_path / out), str(dt).lower(),
+                               str(output_interval)], capture_output=True, text=True, timeout=120)
+
+    return run
+
+
+def test_kill_9_leaves_a_running_file_that_resumes_to_the_uninterrupted_result(tmp_path):
+    # Outputs every 5 ms, steps of at most 1 ms: the outputs are step ends (landed on).
+    run = killed_run(tmp_path, 1e-3, 0.005)
 
     killed = run("killed", "killed.h5")
     assert killed.returncode == -signal.SIGKILL, killed.stderr
@@ -289,6 +308,25 @@ def test_kill_9_leaves_a_running_file_that_resumes_to_the_uninterrupted_result(t
     for name in ("displacements", "velocities"):
         end, reference = getattr(resumed, name)[-1], getattr(full, name)[-1]
         assert np.abs(end - reference).max() < 1e-10 * np.abs(reference).max(), name
+
+
+def test_kill_9_after_an_interpolated_output_resumes_to_the_uninterrupted_result(tmp_path):
+    # Outputs every 0.5 ms, no step cap: the error control's steps (~0.9 ms) cover the
+    # outputs, which are interpolated; the kill in the step after 25.1 ms leaves the last
+    # output inside a step (its checkpoint is the state of the step that covered it), and
+    # the resumed run reaches every later output of the uninterrupted run (1e-10 relative).
+    run = killed_run(tmp_path, None, 0.5e-3)
+    killed = run("killed", "killed.h5")
+    assert killed.returncode == -signal.SIGKILL, killed.stderr
+    left = es.Results.load(tmp_path / "killed.h5")
+    assert left.state == "running" and 0.02 < left.time[-1] < 0.0251
+    assert run("resume", "resumed.h5", tmp_path / "killed.h5").returncode == 0
+    assert run("full", "full.h5").returncode == 0
+    resumed, full = es.Results.load(tmp_path / "resumed.h5"), es.Results.load(tmp_path / "full.h5")
+    assert len(full.time) == 81 and len(full.step_time) < 60  # outputs denser than the steps
+    assert np.abs(full.step_time - left.time[-1]).min() > 1e-5  # the last output kept lies inside a step
+    assert resumed.state == full.state == "complete" and resumed.time[0] == left.time[-1]
+    assert_resumed_as_uninterrupted(resumed, full)
 
 
 def test_plot_says_a_run_never_finished(tmp_path, capsys):
@@ -384,10 +422,26 @@ def test_resume_refuses_a_checkpoint_of_another_specification(row, checkpoint):
 
 
 def test_resume_refuses_a_t_end_not_after_the_checkpoint(checkpoint):
-    for t_end in (0.004, 0.003):
-        with pytest.raises(ValueError, match="is not after the checkpoint .* at t = 0.004 s: nothing to resume"):
+    for t_end in (0.004, 0.003, 0.004 + 5e-13):
+        with pytest.raises(es.NothingToResume, match="is not after the checkpoint .* at t = 0.004 s: nothing to resume"):
             base().run(t_end=t_end, dt=1e-3, output_interval=2e-3, resume=checkpoint)
     assert base().run(t_end=0.006, dt=1e-3, output_interval=2e-3, resume=checkpoint).time[-1] == pytest.approx(0.006)
+
+
+def test_resume_to_the_checkpoints_time_is_refused_at_late_times_too(tmp_path):
+    # One rule at every time: a t_end within the core's landing tolerance, 1e-12 max(1, t),
+    # of the checkpoint's time is that time, and refused. At t = 10.02 s a t_end 5e-12 s
+    # later was accepted before, as a no-op returning 2 outputs without a step (the resume
+    # compared with 1e-12 s, the core lands within 1e-11 s there).
+    def sim():
+        return es.Simulation(BODY, SVK, es.RoughPlane())  # at rest on the floor: a few long steps
+
+    sim().run(t_end=10.02, output_interval=0.5, out=tmp_path / "run.h5")
+    for t_end in (10.02, 10.02 + 5e-12, 10.0):
+        with pytest.raises(es.NothingToResume, match=r"at t = 10.02 s: nothing to resume"):
+            sim().run(t_end=t_end, output_interval=0.5, resume=tmp_path / "run.h5")
+    later = sim().run(t_end=10.03, output_interval=0.5, resume=tmp_path / "run.h5")
+    assert later.time.tolist() == pytest.approx([10.02, 10.03], abs=1e-12) and len(later.step_dt) >= 1
 
 
 def test_cli_solver_failure_is_exit_code_1_with_the_results_kept_and_plotted(tmp_path, capsys):
