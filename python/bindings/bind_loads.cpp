@@ -23,7 +23,7 @@ public:
     try {
       v = f_(t).cast<Scalar>();
     } catch (const py::error_already_set& e) {
-      if (e.matches(PyExc_KeyboardInterrupt)) throw;  // Ctrl-C: the run returns what it has
+      if (e.matches(PyExc_KeyboardInterrupt)) throw;  // Ctrl-C: run() keeps what it has and raises it again
       rethrow_callable_error("the program callable", "t = " + std::to_string(t), e);
     } catch (const py::cast_error& e) {
       rethrow_callable_error("the program callable (which must return a number)", "t = " + std::to_string(t), e);

@@ -28,7 +28,7 @@ public:
     try {
       value = f_(x, z);
     } catch (const py::error_already_set& e) {
-      if (e.matches(PyExc_KeyboardInterrupt)) throw;  // Ctrl-C: the run returns what it has
+      if (e.matches(PyExc_KeyboardInterrupt)) throw;  // Ctrl-C: run() keeps what it has and raises it again
       rethrow_callable_error("the friction field callable", where(), e);
     }
     try {

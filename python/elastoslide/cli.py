@@ -3,6 +3,9 @@
 see :mod:`elastoslide.sweep`), ``elastoslide optimize PROBLEM --out DIR`` (a control problem,
 see :mod:`elastoslide.optimization_case`).
 
+Exit codes: 0 done, 1 a solver failure, 2 bad input (a configuration, a file), 130
+interrupted (Ctrl-C; what was computed is kept and plotted).
+
 A run directory holds ``config.toml`` (the configuration run), ``results.h5`` (written
 output by output during the run), the figures (PNG), ``top_view.gif``, ``vtk/``
 (ParaView series) and ``summary.json`` (what the run did, in numbers).
@@ -78,15 +81,20 @@ def main(argv=None) -> int:
         print(f"elastoslide: the solver failed: {error} (results up to t = {error.time:g} s are kept)",
               file=sys.stderr)
         return 1
+    except KeyboardInterrupt as interrupt:
+        kept = getattr(interrupt, "results", None)
+        where = f": results up to t = {kept.time[-1]:g} s are kept" if kept is not None and len(kept.time) else ""
+        print(f"elastoslide: interrupted (Ctrl-C){where}", file=sys.stderr)
+        return 130
     return 0
 
 
 def run_case(config_path, out, progress: bool = True) -> Results:
     """Run one configuration into the directory `out`: results, figures, GIF, VTK, summary.
 
-    On a failure during the run (SolverError, or a ValueError from a load callable) the
-    results computed so far stay in ``results.h5`` and their figures are drawn before the
-    error propagates."""
+    On a failure during the run (SolverError, or a ValueError from a load callable) or
+    Ctrl-C (KeyboardInterrupt) the results computed so far stay in ``results.h5`` and
+    their figures are drawn before the error propagates."""
     config = load_config(config_path)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -96,9 +104,9 @@ def run_case(config_path, out, progress: bool = True) -> Results:
     failure = None
     try:
         results = config.run_simulation(progress=progress, out=out / "results.h5")
-    except (SolverError, ValueError) as error:
+    except (SolverError, ValueError, KeyboardInterrupt) as error:
         if not hasattr(error, "results"):
-            raise  # rejected before the run started: nothing computed
+            raise  # rejected (or interrupted) before the run started: nothing computed
         failure, results = error, error.results
     wall = time.perf_counter() - start
     draw(config, results, out)

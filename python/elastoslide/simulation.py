@@ -168,10 +168,14 @@ class Simulation:
         Returns
         -------
         Results
-            On Ctrl-C, the results up to the last output, with ``state = "interrupted"``.
 
         Raises
         ------
+        KeyboardInterrupt
+            Ctrl-C (SIGINT) during the run: the results up to the last output are kept,
+            in ``err.results`` (``state = "interrupted"``) and in `out` (closed as
+            "interrupted", resumable), and the interrupt propagates, so that a loop over
+            runs stops.
         SolverError
             The step fell below dt_min; the message names the time, the cuts and the cause
             (the inverted element, or Newton's failure); ``err.results`` holds everything
@@ -235,7 +239,7 @@ class Simulation:
             from tqdm import tqdm
 
             bar = tqdm(total=len(times), desc="elastoslide", unit="output")
-        interrupted, failure = False, None
+        interrupt, failure = None, None
         try:
             for t in times:
                 snapshots.append(sim.advance_to_output(t, output_interval, t_end))
@@ -244,15 +248,15 @@ class Simulation:
                     writer.checkpoint(dict(sim.state(), output_time=t))
                 if bar:
                     bar.update(1)
-        except KeyboardInterrupt:
-            interrupted = True
+        except KeyboardInterrupt as error:
+            interrupt = error
         # ValueError: a load callable failed mid-run; OSError: the file could not be written (full disk).
         except (_core.SolverError, ValueError, OSError) as error:
             failure = error
         finally:
             if bar:
                 bar.close()
-            state = "failed" if failure is not None else "interrupted" if interrupted else "complete"
+            state = "failed" if failure is not None else "interrupted" if interrupt is not None else "complete"
             if writer:
                 try:
                     writer.close(sim.step_records(0), state, str(failure or ""))
@@ -264,4 +268,7 @@ class Simulation:
         if failure is not None:
             failure.results = results
             raise failure
+        if interrupt is not None:
+            interrupt.results = results
+            raise interrupt
         return results

@@ -1,7 +1,19 @@
 """Shared fixtures: one local Dask cluster of 2 single-threaded worker processes for the
-tests of design studies and populations (started once, ~1 s)."""
+tests of design studies and populations (started once, ~1 s); SIGINT raising
+KeyboardInterrupt (Ctrl-C tests)."""
+
+import signal
 
 import pytest
+
+
+@pytest.fixture
+def sigint_raises():
+    """SIGINT raising KeyboardInterrupt for the test: Python installs that handler only if
+    it did not start with SIGINT ignored (as a background job of a shell script does)."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
 
 
 @pytest.fixture(scope="session")

@@ -10,6 +10,7 @@ import signal
 import subprocess
 import sys
 import textwrap
+import time
 
 import h5py
 import numpy as np
@@ -237,19 +238,61 @@ def test_a_failing_load_callable_is_a_value_error_keeping_the_results(callable_,
     assert back.state == "failed" and fragment in back.message and back.time[-1] == pytest.approx(0.002)
 
 
-def test_ctrl_c_returns_the_results_so_far_as_interrupted(tmp_path):
+def test_ctrl_c_keeps_the_results_and_stops_a_loop_of_runs(tmp_path):
     # Ctrl-C during the step after t = 2.5 ms, landing inside the load's callable as
     # Python's SIGINT handler raises it (raised directly: a process started with SIGINT
-    # ignored, a background job of a shell script, has no such handler): run() returns,
-    # not raises.
+    # ignored, a background job of a shell script, has no such handler): run() keeps every
+    # output so far, in err.results and in the file (both "interrupted"), and raises the
+    # KeyboardInterrupt again, so that a loop over runs stops at the first.
     def moment(t):
         if t > 0.0025:
             raise KeyboardInterrupt
         return 1e-3
 
-    res = torqued(moment).run(t_end=0.005, dt=1e-3, output_interval=1e-3, out=tmp_path / "run.h5")
+    started = []
+    with pytest.raises(KeyboardInterrupt) as info:
+        for k in range(3):
+            started.append(k)
+            torqued(moment).run(t_end=0.005, dt=1e-3, output_interval=1e-3, out=tmp_path / f"run_{k}.h5")
+    assert started == [0]
+    res = info.value.results
     assert res.state == "interrupted" and res.interrupted and res.time[-1] == pytest.approx(0.002)
-    assert es.Results.load(tmp_path / "run.h5").state == "interrupted"
+    back = es.Results.load(tmp_path / "run_0.h5")
+    assert back.state == "interrupted" and back.time.tolist() == res.time.tolist()
+
+
+INTERRUPT_AT = [None]  # the time after which `sigint_moment` sends SIGINT to its process (None: never)
+
+
+def sigint_moment(t):
+    if INTERRUPT_AT[0] is not None and t > INTERRUPT_AT[0]:
+        INTERRUPT_AT[0] = None
+        os.kill(os.getpid(), signal.SIGINT)  # Ctrl-C, delivered by the kernel mid-step
+    return 3e-3 * math.sin(2 * math.pi * t / 0.05)
+
+
+def test_sigint_during_a_run_with_interpolated_outputs_resumes_to_the_uninterrupted_result(tmp_path,
+                                                                                           sigint_raises):
+    # A real SIGINT in the step after t = 25.1 ms, with outputs every 0.5 ms and the steps
+    # of the error control (~0.9 ms) covering them (interpolated): KeyboardInterrupt with
+    # the results up to the last output, which lies inside a step; the file resumes from
+    # there to the uninterrupted run's outputs and end state (1e-10 relative).
+    def sim():
+        return es.Simulation(BODY, SVK, es.RoughPlane(), loads=[es.EndTorque("tail", sigint_moment)],
+                             integrator="hht", alpha=-0.3)
+
+    run = dict(t_end=0.04, output_interval=0.5e-3)
+    INTERRUPT_AT[0] = 0.0251
+    with pytest.raises(KeyboardInterrupt) as info:
+        sim().run(**run, out=tmp_path / "interrupted.h5")
+    assert INTERRUPT_AT[0] is None  # it was the SIGINT
+    kept = info.value.results
+    full = sim().run(**run)
+    assert kept.state == "interrupted" and 0.02 < kept.time[-1] < 0.0251
+    assert np.abs(full.step_time - kept.time[-1]).min() > 1e-5  # the last output is inside a step
+    resumed = sim().run(**run, resume=tmp_path / "interrupted.h5")
+    assert resumed.state == "complete" and resumed.time[0] == kept.time[-1]
+    assert_resumed_as_uninterrupted(resumed, full)
 
 
 def assert_resumed_as_uninterrupted(resumed, full):
@@ -442,6 +485,58 @@ def test_resume_to_the_checkpoints_time_is_refused_at_late_times_too(tmp_path):
             sim().run(t_end=t_end, output_interval=0.5, resume=tmp_path / "run.h5")
     later = sim().run(t_end=10.03, output_interval=0.5, resume=tmp_path / "run.h5")
     assert later.time.tolist() == pytest.approx([10.02, 10.03], abs=1e-12) and len(later.step_dt) >= 1
+
+
+CLI_IN_A_TERMINAL = textwrap.dedent("""
+    import signal, sys
+    # SIGINT raises KeyboardInterrupt, as in a terminal (a background job of a shell script
+    # starts with SIGINT ignored, and Python then installs no handler).
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    from elastoslide.cli import main
+    sys.exit(main(sys.argv[1:]))
+    """)
+
+
+def test_cli_ctrl_c_is_exit_code_130_with_the_results_kept_and_plotted(tmp_path):
+    # `elastoslide run` of a long case, Ctrl-C (SIGINT) once it writes outputs: exit code
+    # 130, one line, and the run directory holds the outputs so far ("interrupted"),
+    # their figures and the summary.
+    # Outputs every 0.1 s (50 steps each): the run spends its time in the core, and SIGINT
+    # raises when the core returns to run()'s loop. (Python loses a KeyboardInterrupt that
+    # lands in a weakref callback or a destructor, e.g. of h5py's objects while an output
+    # is written: then, as a user would, the test presses Ctrl-C again.)
+    config = tmp_path / "case.toml"
+    config.write_text(SMALL.replace("t_end = 0.004", "t_end = 20.0").replace("output_interval = 2e-3",
+                                                                             "output_interval = 0.1"))
+    script = tmp_path / "cli.py"
+    script.write_text(CLI_IN_A_TERMINAL)
+    out = tmp_path / "out"
+    process = subprocess.Popen([sys.executable, str(script), "run", str(config), "--out", str(out), "--quiet"],
+                               stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 60
+        while not (out / "results.h5").exists() and process.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+        time.sleep(1.0)  # outputs are being written
+        assert process.poll() is None, process.stderr.read()
+        err = ""
+        for _ in range(3):
+            process.send_signal(signal.SIGINT)
+            try:
+                _, err = process.communicate(timeout=40)
+                break
+            except subprocess.TimeoutExpired:
+                continue
+    finally:
+        process.kill()
+    assert process.returncode == 130, err
+    last = err.strip().splitlines()[-1]
+    assert last.startswith("elastoslide: interrupted (Ctrl-C): results up to t = "), err
+    kept = es.Results.load(out / "results.h5")
+    assert kept.state == "interrupted" and 0.1 <= kept.time[-1] < 20.0
+    assert f"up to t = {kept.time[-1]:g} s are kept" in last
+    assert json.loads((out / "summary.json").read_text())["state"] == "interrupted"
+    assert (out / "com.png").exists()
 
 
 def test_cli_solver_failure_is_exit_code_1_with_the_results_kept_and_plotted(tmp_path, capsys):

@@ -137,15 +137,6 @@ def test_a_failing_run_is_a_row_with_its_error(dask_cluster, serial, tmp_path):
     assert saved[1].interrupted and not saved[0].interrupted and saved[1].time[-1] < 0.02
 
 
-@pytest.fixture
-def sigint_raises():
-    """SIGINT raising KeyboardInterrupt for the test: Python installs that handler only if
-    it did not start with SIGINT ignored (as a background job of a shell script does)."""
-    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
-    yield
-    signal.signal(signal.SIGINT, previous)
-
-
 def test_an_interrupted_study_resumes_without_running_finished_rows(dask_cluster, serial, tmp_path, sigint_raises):
     out = tmp_path / "interrupted"
     interrupter = after_rows(out, 3, lambda: os.kill(os.getpid(), signal.SIGINT) or True)  # Ctrl-C
