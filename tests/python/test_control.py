@@ -184,3 +184,32 @@ def test_cma_generations_go_through_the_population_evaluator(problem):
     result = optimize(problem, "cma", max_evaluations=4, population=4, seed=5)
     assert [row["value"] for row in result.history] == pytest.approx(
         [problem.value(row["theta"]) for row in result.history], rel=1e-12)
+
+
+def test_cma_improves_towards_the_known_optimum_of_the_effort():
+    # J = ∫ (M1² + M2²) dt of two end torques, each linear in t between its values θ at
+    # t = 0 and T (hats on the knots 0, T): J ≥ 0, and J = 0 only at θ = 0, the known
+    # optimum, inside the bounds [−0.6e-3, 1.2e-3] N·m (a third of the range from the lower
+    # bound: neither a corner nor the box's centre, where CMA-ES starts its search here).
+    # From θ = 1e-3 N·m each, J(start) = 2 (T/3)(3θ²) = 4e-8 N²·m²·s. 20 generations of 6
+    # (seed 1) must bring J below 1e-2 of J(start) (measured 1.1e-3; seeds 2, 3: 6.3e-3,
+    # 3.9e-3) and θ within 0.15 of the range of 0 (measured 0.05).
+    spec = {
+        "body": {"length": 0.1, "width": 0.005, "height": 0.005, "divisions": [10, 1, 1]},
+        "material": {"young": 1.7e8, "poisson": 0.48, "density": 1.7e3},
+        "floor": {"mu": 1.0},
+        "run": {"t_end": 0.02},
+        "control": {
+            "torques": [{"end": end, "basis": {"type": "piecewise_linear", "knots": [0.0, 0.02]}, "initial": 1e-3,
+                         "bounds": [-0.6e-3, 1.2e-3]} for end in ("tail", "head")],
+            "objective": [{"term": "effort", "weight": 1.0}],
+        },
+    }
+    effort = Problem(spec, "effort")
+    start = effort.value(effort.initial)
+    assert start == pytest.approx(2 * 0.02 / 3 * 3 * 1e-3**2, rel=1e-12)
+    result = optimize(effort, "cma", max_evaluations=120, population=6, seed=1)
+    assert result.evaluations == 120
+    first_generation = min(row["value"] for row in result.history[:6])
+    assert result.value < 1e-2 * start and result.value < 0.1 * first_generation
+    assert np.abs(result.theta).max() < 0.15 * 1.8e-3
