@@ -181,6 +181,48 @@ def test_lifting_example_sidewinds_on_unilateral_contact():
     assert flat.gap.max() <= 0 and not (flat.contact_state[1:] == 0).any()
 
 
+def preset_speed(name, divisions, floor=None, loads=None, tolerance_factor=1.0):
+    """The CoM speed of a snake preset over its third and fourth periods (t = 1–2 s), along
+    (X, Z), in body lengths a period, on a coarse mesh: the run of `name` with its floor and
+    loads (or these), at `tolerance_factor` × the default step tolerance."""
+    from elastoslide.cli import PRESETS
+    from elastoslide.config import load_config
+
+    cfg = load_config(PRESETS / f"{name}.toml")
+    body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=divisions)
+    res = es.Simulation(body, cfg.material, floor or cfg.floor, loads or cfg.loads, gravity=G).run(
+        t_end=2.0, output_interval=0.5, tolerance=es.simulation.DEFAULTS.tolerance * tolerance_factor)
+    assert res.time[2] == pytest.approx(1.0) and res.time[4] == pytest.approx(2.0)
+    moved = res.com[4] - res.com[2]
+    return np.array([moved[0], moved[2]]) / 0.1 / 2
+
+
+def test_snake_preset_speed_is_step_converged_on_a_coarse_mesh():
+    # examples/snake_anisotropic.toml on 20×1×1 (9 s on an idle machine): its head-ward speed over t = 1–2 s
+    # with the default step control against the same coarse case at 1/100 of the step
+    # tolerance (4.4 times the steps), within 2 % (measured 0.1 %: 0.0402 against 0.0401
+    # body lengths a period). The isotropic floor (μ = 1) moves the body more than 5 times
+    # slower (measured 0.0065, 6.2 times; on 40×2×2 the README's 0.023 against 0.0011).
+    snake, reference = preset_speed("snake_anisotropic", (20, 1, 1)), preset_speed(
+        "snake_anisotropic", (20, 1, 1), tolerance_factor=0.01)
+    assert reference[1] > 0.01 and abs(snake[1] - reference[1]) < 0.02 * reference[1]
+    isotropic = preset_speed("snake_anisotropic", (20, 1, 1), floor=es.RoughPlane(mu=1.0), tolerance_factor=0.01)
+    assert reference[1] > 5 * abs(isotropic[1])
+
+
+@pytest.mark.slow
+def test_lifting_preset_speed_is_step_converged_on_a_coarse_mesh():
+    # examples/snake_lifting.toml on 10×1×1 (29 s on an idle machine, 50 s loaded): its sideways (sidewinding) speed over
+    # t = 1–2 s with the default step control against the same coarse case at 1/100 of the
+    # step tolerance (15 times the steps), within 2 % (measured 0.13 %: 0.2455 against
+    # 0.2452 body lengths a period; 40×2×2 with the defaults: the README's 0.205); it moves
+    # more than 5 times faster across than along its axis (measured 0.009 head-ward).
+    lifting, reference = preset_speed("snake_lifting", (10, 1, 1)), preset_speed(
+        "snake_lifting", (10, 1, 1), tolerance_factor=0.01)
+    assert abs(reference[0]) > 0.1 and abs(lifting[0] - reference[0]) < 0.02 * abs(reference[0])
+    assert abs(reference[0]) > 5 * abs(reference[1])
+
+
 def test_friction_patches_api_config_and_errors():
     floor = es.RoughPlane(mu=1.0, patches=[{"x": (-0.1, 0.1), "z": (0.0, 0.2), "mu": 0.4},
                                            {"x": (-0.1, 0.1), "z": (0.2, 0.3), "lateral": 2.0, "mu": 1.0}])
