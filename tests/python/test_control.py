@@ -213,3 +213,23 @@ def test_cma_improves_towards_the_known_optimum_of_the_effort():
     first_generation = min(row["value"] for row in result.history[:6])
     assert result.value < 1e-2 * start and result.value < 0.1 * first_generation
     assert np.abs(result.theta).max() < 0.15 * 1.8e-3
+
+
+def test_the_optimizer_comparisons_optima_rank_as_the_comparison_says():
+    # bench/control_optimizers.py stored the best θ of L-BFGS-B (2 rounds of 30), CMA-ES
+    # (200 evaluations) and L-BFGS-B from CMA-ES's best on problem (a)
+    # (examples/control_lateral.toml: 40×2×2, T = 1 s, 16 parameters). Re-evaluated on each
+    # run's own adaptive steps (three runs, ~6 s): CMA-ES's best beats L-BFGS-B's (measured
+    # −7.62e-5 against −6.32e-5 m), the hybrid beats CMA-ES's by more than 1.5× (measured
+    # −1.355e-4 m, 1.78×) and moves the CoM 1.36e-4 m laterally (the README's row, 2 %).
+    import json
+    from pathlib import Path
+
+    from elastoslide.cli import PRESETS
+
+    stored = json.loads((Path(__file__).resolve().parents[2] / "bench" / "control_optimizers.json").read_text())
+    problem = Problem.from_toml(PRESETS / stored["problem"])
+    runs = {name: problem.evaluate(np.array(stored[name]["theta"])) for name in ("L-BFGS-B", "cma", "cma_then_lbfgsb")}
+    assert runs["cma"]["value"] < runs["L-BFGS-B"]["value"] < 0
+    assert runs["cma_then_lbfgsb"]["value"] < 1.5 * runs["cma"]["value"]
+    assert runs["cma_then_lbfgsb"]["terms"]["com_displacement"] == pytest.approx(1.36e-4, rel=0.02)
