@@ -233,3 +233,39 @@ def test_the_optimizer_comparisons_optima_rank_as_the_comparison_says():
     assert runs["cma"]["value"] < runs["L-BFGS-B"]["value"] < 0
     assert runs["cma_then_lbfgsb"]["value"] < 1.5 * runs["cma"]["value"]
     assert runs["cma_then_lbfgsb"]["terms"]["com_displacement"] == pytest.approx(1.36e-4, rel=0.02)
+
+
+def test_the_gradient_stays_bounded_as_epsilon_falls():
+    # The README's "As ε → 0" claims, on a small dynamic problem (10×2×1, T = 0.1 s, steps
+    # ≤ 2 ms, two B-spline end torques with coefficients up to the bound, J = −CoM_x), for
+    # ε = 1e-3 … 1e-6 m/s, each on the steps of its own run at θ (~5 s in all):
+    # ‖dJ/dθ‖ stays within a factor 1.5 (measured 0.071–0.088); J converges (successive
+    # differences 8.6e-6, 5.0e-7, 3.7e-8 m); for each ε some δ ∈ {1e-9, 1e-8, 1e-7} N·m gives a
+    # central difference along a fixed direction within 1e-4 of the gradient's (measured at
+    # most 6.6e-6), while the interval of δ that does shrinks: at δ = 1e-7 it agrees at
+    # ε = 1e-4 (2e-6) and not at 1e-6 (0.63).
+    spec = copy.deepcopy(SPEC)
+    spec["run"] = {"t_end": 0.1, "dt": 2e-3}
+    spec["control"]["torques"] = [{"end": end, "basis": {"type": "bspline", "breakpoints": [0.0, 0.05, 0.1]},
+                                   "initial": 0.0, "bounds": [-1.2e-3, 1.2e-3]} for end in ("tail", "head")]
+    spec["control"]["objective"] = [{"term": "com_displacement", "weight": -1.0, "direction": [1.0, 0.0]}]
+    theta = np.array([1.2e-3, 1.1e-3, -0.9e-3, 1.0e-3, 0.5e-3, -1.2e-3, -1.0e-3, 0.8e-3, 1.1e-3, -0.6e-3])
+    direction = np.cos(np.arange(theta.size)) / np.linalg.norm(np.cos(np.arange(theta.size)))
+    values, norms, agreement = [], [], {}
+    for epsilon in (1e-3, 1e-4, 1e-5, 1e-6):
+        spec["floor"] = {"mu": 1.0, "epsilon": epsilon}
+        problem = Problem(spec, f"epsilon {epsilon:g}")
+        problem.fix_steps(theta)
+        value, gradient = problem.value_and_gradient(theta)
+        values.append(value)
+        norms.append(np.linalg.norm(gradient))
+        exact = gradient @ direction
+        for delta in (1e-9, 1e-8, 1e-7):
+            quotient = (problem.value(theta + delta * direction) - problem.value(theta - delta * direction)) / (2 * delta)
+            agreement[epsilon, delta] = abs(quotient - exact) / abs(exact)
+    assert max(norms) < 1.5 * min(norms)
+    differences = np.abs(np.diff(values))
+    assert np.all(differences[1:] < differences[:-1])
+    for epsilon in (1e-3, 1e-4, 1e-5, 1e-6):
+        assert min(agreement[epsilon, delta] for delta in (1e-9, 1e-8, 1e-7)) < 1e-4, epsilon
+    assert agreement[1e-4, 1e-7] < 1e-4 and agreement[1e-6, 1e-7] > 1e-2
