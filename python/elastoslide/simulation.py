@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
 import math
+import signal
 
 import numpy as np
 
@@ -16,6 +18,36 @@ from .specification import NothingToResume, check_resume, specification
 
 # The package's run options; every default is the core's (cpp/elastoslide/model/simulation.hpp).
 DEFAULTS = _core.SimulationOptions()
+
+
+@contextlib.contextmanager
+def deferred_sigint():
+    """Ctrl-C (SIGINT) within the block is noted, and the block's owner raises it where it
+    can stop cleanly: yields a function that says whether one came. The run loop checks it
+    after each output, so that the KeyboardInterrupt lands in run() and not in whatever
+    Python code the signal happens to interrupt (one raised in a weakref callback or a
+    destructor, e.g. h5py's while an output is written, is printed and lost, and the run
+    went on). A second Ctrl-C raises at once. SIGINT is left as it is where its handler
+    is not Python's default (ignored, or the program's own) or outside the main thread."""
+    pending = [False]
+
+    def note(signum, frame):
+        if pending[0]:
+            raise KeyboardInterrupt
+        pending[0] = True
+
+    try:
+        previous = signal.getsignal(signal.SIGINT)
+        installed = previous is signal.default_int_handler
+        if installed:
+            signal.signal(signal.SIGINT, note)
+    except ValueError:  # not the main thread: signals are the main thread's
+        installed = False
+    try:
+        yield lambda: pending[0]
+    finally:
+        if installed:
+            signal.signal(signal.SIGINT, previous)
 
 
 def landing_tolerance(t: float) -> float:
@@ -172,10 +204,11 @@ class Simulation:
         Raises
         ------
         KeyboardInterrupt
-            Ctrl-C (SIGINT) during the run: the results up to the last output are kept,
-            in ``err.results`` (``state = "interrupted"``) and in `out` (closed as
-            "interrupted", resumable), and the interrupt propagates, so that a loop over
-            runs stops.
+            Ctrl-C (SIGINT) during the run: the run stops after the output in progress (a
+            second Ctrl-C at once; a KeyboardInterrupt raised by a load callable at once);
+            the results up to the last output are kept, in ``err.results`` (``state =
+            "interrupted"``) and in `out` (closed as "interrupted", resumable), and the
+            interrupt propagates, so that a loop over runs stops.
         SolverError
             The step fell below dt_min; the message names the time, the cuts and the cause
             (the inverted element, or Newton's failure); ``err.results`` holds everything
@@ -241,13 +274,16 @@ class Simulation:
             bar = tqdm(total=len(times), desc="elastoslide", unit="output")
         interrupt, failure = None, None
         try:
-            for t in times:
-                snapshots.append(sim.advance_to_output(t, output_interval, t_end))
-                if writer:
-                    writer.append(snapshots[-1])
-                    writer.checkpoint(dict(sim.state(), output_time=t))
-                if bar:
-                    bar.update(1)
+            with deferred_sigint() as ctrl_c:
+                for t in times:
+                    snapshots.append(sim.advance_to_output(t, output_interval, t_end))
+                    if writer:
+                        writer.append(snapshots[-1])
+                        writer.checkpoint(dict(sim.state(), output_time=t))
+                    if bar:
+                        bar.update(1)
+                    if ctrl_c():
+                        raise KeyboardInterrupt
         except KeyboardInterrupt as error:
             interrupt = error
         # ValueError: a load callable failed mid-run; OSError: the file could not be written (full disk).

@@ -274,9 +274,10 @@ def sigint_moment(t):
 def test_sigint_during_a_run_with_interpolated_outputs_resumes_to_the_uninterrupted_result(tmp_path,
                                                                                            sigint_raises):
     # A real SIGINT in the step after t = 25.1 ms, with outputs every 0.5 ms and the steps
-    # of the error control (~0.9 ms) covering them (interpolated): KeyboardInterrupt with
-    # the results up to the last output, which lies inside a step; the file resumes from
-    # there to the uninterrupted run's outputs and end state (1e-10 relative).
+    # of the error control (~0.9 ms) covering them (interpolated): the run stops after the
+    # output in progress with KeyboardInterrupt and the results up to there, the last output
+    # inside a step; the file resumes from there to the uninterrupted run's outputs and end
+    # state (1e-10 relative).
     def sim():
         return es.Simulation(BODY, SVK, es.RoughPlane(), loads=[es.EndTorque("tail", sigint_moment)],
                              integrator="hht", alpha=-0.3)
@@ -288,7 +289,7 @@ def test_sigint_during_a_run_with_interpolated_outputs_resumes_to_the_uninterrup
     assert INTERRUPT_AT[0] is None  # it was the SIGINT
     kept = info.value.results
     full = sim().run(**run)
-    assert kept.state == "interrupted" and 0.02 < kept.time[-1] < 0.0251
+    assert kept.state == "interrupted" and 0.0245 <= kept.time[-1] <= 0.026
     assert np.abs(full.step_time - kept.time[-1]).min() > 1e-5  # the last output is inside a step
     resumed = sim().run(**run, resume=tmp_path / "interrupted.h5")
     assert resumed.state == "complete" and resumed.time[0] == kept.time[-1]
@@ -501,10 +502,10 @@ def test_cli_ctrl_c_is_exit_code_130_with_the_results_kept_and_plotted(tmp_path)
     # `elastoslide run` of a long case, Ctrl-C (SIGINT) once it writes outputs: exit code
     # 130, one line, and the run directory holds the outputs so far ("interrupted"),
     # their figures and the summary.
-    # Outputs every 0.1 s (50 steps each): the run spends its time in the core, and SIGINT
-    # raises when the core returns to run()'s loop. (Python loses a KeyboardInterrupt that
-    # lands in a weakref callback or a destructor, e.g. of h5py's objects while an output
-    # is written: then, as a user would, the test presses Ctrl-C again.)
+    # Outputs every 0.1 s (50 steps each). run() takes the SIGINT after the output in
+    # progress: a KeyboardInterrupt raised wherever the signal lands would be lost in a
+    # weakref callback of h5py's while an output is written (seen: the run went on to its
+    # end and exited with 0).
     config = tmp_path / "case.toml"
     config.write_text(SMALL.replace("t_end = 0.004", "t_end = 20.0").replace("output_interval = 2e-3",
                                                                              "output_interval = 0.1"))
@@ -519,14 +520,8 @@ def test_cli_ctrl_c_is_exit_code_130_with_the_results_kept_and_plotted(tmp_path)
             time.sleep(0.05)
         time.sleep(1.0)  # outputs are being written
         assert process.poll() is None, process.stderr.read()
-        err = ""
-        for _ in range(3):
-            process.send_signal(signal.SIGINT)
-            try:
-                _, err = process.communicate(timeout=40)
-                break
-            except subprocess.TimeoutExpired:
-                continue
+        process.send_signal(signal.SIGINT)
+        _, err = process.communicate(timeout=120)
     finally:
         process.kill()
     assert process.returncode == 130, err
