@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
 import math
+import signal
 
 import numpy as np
 
@@ -12,10 +14,47 @@ from .floor import RoughPlane
 from .loads import ActiveMoment, NodalForce, Torque
 from .mesh import HexMesh
 from .results import Results
-from .specification import check_resume, specification
+from .specification import NothingToResume, check_resume, specification
 
 # The package's run options; every default is the core's (cpp/elastoslide/model/simulation.hpp).
 DEFAULTS = _core.SimulationOptions()
+
+
+@contextlib.contextmanager
+def deferred_sigint():
+    """Ctrl-C (SIGINT) within the block is noted, and the block's owner raises it where it
+    can stop cleanly: yields a function that says whether one came. The run loop checks it
+    after each output, so that the KeyboardInterrupt lands in run() and not in whatever
+    Python code the signal happens to interrupt (one raised in a weakref callback or a
+    destructor, e.g. h5py's while an output is written, is printed and lost, and the run
+    went on). A second Ctrl-C raises at once. SIGINT is left as it is where its handler
+    is not Python's default (ignored, or the program's own) or outside the main thread."""
+    pending = [False]
+
+    def note(signum, frame):
+        if pending[0]:
+            raise KeyboardInterrupt
+        pending[0] = True
+
+    try:
+        previous = signal.getsignal(signal.SIGINT)
+        installed = previous is signal.default_int_handler
+        if installed:
+            signal.signal(signal.SIGINT, note)
+    except ValueError:  # not the main thread: signals are the main thread's
+        installed = False
+    try:
+        yield lambda: pending[0]
+    finally:
+        if installed:
+            signal.signal(signal.SIGINT, previous)
+
+
+def landing_tolerance(t: float) -> float:
+    """Times within this of `t` [s] are `t`: the core's step loop lands on a target once
+    it is within 1e-12 max(1, |t|) (Simulation::step_until), so a resume or an output
+    within it of the checkpoint would take no step."""
+    return 1e-12 * max(1.0, abs(t))
 
 
 class Simulation:
@@ -141,6 +180,9 @@ class Simulation:
             specification must equal this simulation's (same body, element, clamp,
             material, loads, gravity, floor and integrator), else
             :class:`~elastoslide.specification.CheckpointMismatch` names what differs.
+            A `t_end` not after the checkpoint's time (the time of the file's last output,
+            to within the core's landing tolerance 1e-12 max(1, t)) is refused, always,
+            with :class:`~elastoslide.specification.NothingToResume`.
         adaptive : bool
             False: fixed steps of `dt` (for Δt studies), without error control.
         newton_tolerance : float
@@ -158,10 +200,15 @@ class Simulation:
         Returns
         -------
         Results
-            On Ctrl-C, the results up to the last output, with ``state = "interrupted"``.
 
         Raises
         ------
+        KeyboardInterrupt
+            Ctrl-C (SIGINT) during the run: the run stops after the output in progress (a
+            second Ctrl-C at once; a KeyboardInterrupt raised by a load callable at once);
+            the results up to the last output are kept, in ``err.results`` (``state =
+            "interrupted"``) and in `out` (closed as "interrupted", resumable), and the
+            interrupt propagates, so that a loop over runs stops.
         SolverError
             The step fell below dt_min; the message names the time, the cuts and the cause
             (the inverted element, or Newton's failure); ``err.results`` holds everything
@@ -203,14 +250,15 @@ class Simulation:
             # The checkpoint is the state of the step that covered its output (older files:
             # the output's own state).
             resumed_at = float(checkpoint.get("output_time", checkpoint["time"]))
-            if not t_end > resumed_at + 1e-12:
-                raise ValueError(f"t_end = {t_end!r} s is not after the checkpoint of {resume} at "
-                                 f"t = {resumed_at!r} s: nothing to resume")
+            if not t_end > resumed_at + landing_tolerance(resumed_at):
+                raise NothingToResume(f"t_end = {t_end!r} s is not after the checkpoint of {resume} at "
+                                      f"t = {resumed_at!r} s: nothing to resume")
             sim.restore(checkpoint)
         start = resumed_at if resume is not None else sim.time
 
         count = int(math.ceil(t_end / output_interval - 1e-9))
-        times = [t for t in (min(t_end, (k + 1) * output_interval) for k in range(count)) if t > start + 1e-12]
+        times = [t for t in (min(t_end, (k + 1) * output_interval) for k in range(count))
+                 if t > start + landing_tolerance(start)]
         snapshots = [sim.snapshot_at(start)]
         writer = None
         if out is not None:
@@ -224,24 +272,27 @@ class Simulation:
             from tqdm import tqdm
 
             bar = tqdm(total=len(times), desc="elastoslide", unit="output")
-        interrupted, failure = False, None
+        interrupt, failure = None, None
         try:
-            for t in times:
-                snapshots.append(sim.advance_to_output(t, output_interval, t_end))
-                if writer:
-                    writer.append(snapshots[-1])
-                    writer.checkpoint(dict(sim.state(), output_time=t))
-                if bar:
-                    bar.update(1)
-        except KeyboardInterrupt:
-            interrupted = True
+            with deferred_sigint() as ctrl_c:
+                for t in times:
+                    snapshots.append(sim.advance_to_output(t, output_interval, t_end))
+                    if writer:
+                        writer.append(snapshots[-1])
+                        writer.checkpoint(dict(sim.state(), output_time=t))
+                    if bar:
+                        bar.update(1)
+                    if ctrl_c():
+                        raise KeyboardInterrupt
+        except KeyboardInterrupt as error:
+            interrupt = error
         # ValueError: a load callable failed mid-run; OSError: the file could not be written (full disk).
         except (_core.SolverError, ValueError, OSError) as error:
             failure = error
         finally:
             if bar:
                 bar.close()
-            state = "failed" if failure is not None else "interrupted" if interrupted else "complete"
+            state = "failed" if failure is not None else "interrupted" if interrupt is not None else "complete"
             if writer:
                 try:
                     writer.close(sim.step_records(0), state, str(failure or ""))
@@ -253,4 +304,7 @@ class Simulation:
         if failure is not None:
             failure.results = results
             raise failure
+        if interrupt is not None:
+            interrupt.results = results
+            raise interrupt
         return results

@@ -184,3 +184,88 @@ def test_cma_generations_go_through_the_population_evaluator(problem):
     result = optimize(problem, "cma", max_evaluations=4, population=4, seed=5)
     assert [row["value"] for row in result.history] == pytest.approx(
         [problem.value(row["theta"]) for row in result.history], rel=1e-12)
+
+
+def test_cma_improves_towards_the_known_optimum_of_the_effort():
+    # J = ∫ (M1² + M2²) dt of two end torques, each linear in t between its values θ at
+    # t = 0 and T (hats on the knots 0, T): J ≥ 0, and J = 0 only at θ = 0, the known
+    # optimum, inside the bounds [−0.6e-3, 1.2e-3] N·m (a third of the range from the lower
+    # bound: neither a corner nor the box's centre, where CMA-ES starts its search here).
+    # From θ = 1e-3 N·m each, J(start) = 2 (T/3)(3θ²) = 4e-8 N²·m²·s. 20 generations of 6
+    # (seed 1) must bring J below 1e-2 of J(start) (measured 1.1e-3; seeds 2, 3: 6.3e-3,
+    # 3.9e-3) and θ within 0.15 of the range of 0 (measured 0.05).
+    spec = {
+        "body": {"length": 0.1, "width": 0.005, "height": 0.005, "divisions": [10, 1, 1]},
+        "material": {"young": 1.7e8, "poisson": 0.48, "density": 1.7e3},
+        "floor": {"mu": 1.0},
+        "run": {"t_end": 0.02},
+        "control": {
+            "torques": [{"end": end, "basis": {"type": "piecewise_linear", "knots": [0.0, 0.02]}, "initial": 1e-3,
+                         "bounds": [-0.6e-3, 1.2e-3]} for end in ("tail", "head")],
+            "objective": [{"term": "effort", "weight": 1.0}],
+        },
+    }
+    effort = Problem(spec, "effort")
+    start = effort.value(effort.initial)
+    assert start == pytest.approx(2 * 0.02 / 3 * 3 * 1e-3**2, rel=1e-12)
+    result = optimize(effort, "cma", max_evaluations=120, population=6, seed=1)
+    assert result.evaluations == 120
+    first_generation = min(row["value"] for row in result.history[:6])
+    assert result.value < 1e-2 * start and result.value < 0.1 * first_generation
+    assert np.abs(result.theta).max() < 0.15 * 1.8e-3
+
+
+def test_the_optimizer_comparisons_optima_rank_as_the_comparison_says():
+    # bench/control_optimizers.py stored the best θ of L-BFGS-B (2 rounds of 30), CMA-ES
+    # (200 evaluations) and L-BFGS-B from CMA-ES's best on problem (a)
+    # (examples/control_lateral.toml: 40×2×2, T = 1 s, 16 parameters). Re-evaluated on each
+    # run's own adaptive steps (three runs, ~6 s): CMA-ES's best beats L-BFGS-B's (measured
+    # −7.62e-5 against −6.32e-5 m), the hybrid beats CMA-ES's by more than 1.5× (measured
+    # −1.355e-4 m, 1.78×) and moves the CoM 1.36e-4 m laterally (the README's row, 2 %).
+    import json
+    from pathlib import Path
+
+    from elastoslide.cli import PRESETS
+
+    stored = json.loads((Path(__file__).resolve().parents[2] / "bench" / "control_optimizers.json").read_text())
+    problem = Problem.from_toml(PRESETS / stored["problem"])
+    runs = {name: problem.evaluate(np.array(stored[name]["theta"])) for name in ("L-BFGS-B", "cma", "cma_then_lbfgsb")}
+    assert runs["cma"]["value"] < runs["L-BFGS-B"]["value"] < 0
+    assert runs["cma_then_lbfgsb"]["value"] < 1.5 * runs["cma"]["value"]
+    assert runs["cma_then_lbfgsb"]["terms"]["com_displacement"] == pytest.approx(1.36e-4, rel=0.02)
+
+
+def test_the_gradient_stays_bounded_as_epsilon_falls():
+    # The README's "As ε → 0" claims, on a small dynamic problem (10×2×1, T = 0.1 s, steps
+    # ≤ 2 ms, two B-spline end torques with coefficients up to the bound, J = −CoM_x), for
+    # ε = 1e-3 … 1e-6 m/s, each on the steps of its own run at θ (~5 s in all):
+    # ‖dJ/dθ‖ stays within a factor 1.5 (measured 0.071–0.088); J converges (successive
+    # differences 8.6e-6, 5.0e-7, 3.7e-8 m); for each ε some δ ∈ {1e-9, 1e-8, 1e-7} N·m gives a
+    # central difference along a fixed direction within 1e-4 of the gradient's (measured at
+    # most 6.6e-6), while the interval of δ that does shrinks: at δ = 1e-7 it agrees at
+    # ε = 1e-4 (2e-6) and not at 1e-6 (0.63).
+    spec = copy.deepcopy(SPEC)
+    spec["run"] = {"t_end": 0.1, "dt": 2e-3}
+    spec["control"]["torques"] = [{"end": end, "basis": {"type": "bspline", "breakpoints": [0.0, 0.05, 0.1]},
+                                   "initial": 0.0, "bounds": [-1.2e-3, 1.2e-3]} for end in ("tail", "head")]
+    spec["control"]["objective"] = [{"term": "com_displacement", "weight": -1.0, "direction": [1.0, 0.0]}]
+    theta = np.array([1.2e-3, 1.1e-3, -0.9e-3, 1.0e-3, 0.5e-3, -1.2e-3, -1.0e-3, 0.8e-3, 1.1e-3, -0.6e-3])
+    direction = np.cos(np.arange(theta.size)) / np.linalg.norm(np.cos(np.arange(theta.size)))
+    values, norms, agreement = [], [], {}
+    for epsilon in (1e-3, 1e-4, 1e-5, 1e-6):
+        spec["floor"] = {"mu": 1.0, "epsilon": epsilon}
+        problem = Problem(spec, f"epsilon {epsilon:g}")
+        problem.fix_steps(theta)
+        value, gradient = problem.value_and_gradient(theta)
+        values.append(value)
+        norms.append(np.linalg.norm(gradient))
+        exact = gradient @ direction
+        for delta in (1e-9, 1e-8, 1e-7):
+            quotient = (problem.value(theta + delta * direction) - problem.value(theta - delta * direction)) / (2 * delta)
+            agreement[epsilon, delta] = abs(quotient - exact) / abs(exact)
+    assert max(norms) < 1.5 * min(norms)
+    differences = np.abs(np.diff(values))
+    assert np.all(differences[1:] < differences[:-1])
+    for epsilon in (1e-3, 1e-4, 1e-5, 1e-6):
+        assert min(agreement[epsilon, delta] for delta in (1e-9, 1e-8, 1e-7)) < 1e-4, epsilon
+    assert agreement[1e-4, 1e-7] < 1e-4 and agreement[1e-6, 1e-7] > 1e-2

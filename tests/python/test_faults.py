@@ -3,11 +3,14 @@ gives the named error (or the named result state) the table promises, with what 
 keeps. A row's test fails if the behaviour regresses."""
 
 import json
+import math
 import os
+import re
 import signal
 import subprocess
 import sys
 import textwrap
+import time
 
 import h5py
 import numpy as np
@@ -182,13 +185,25 @@ def torqued(moment, **options):
     return es.Simulation(BODY, SVK, es.RoughPlane(), loads=[es.EndTorque("tail", moment)], **options)
 
 
+def newton_cuts(message: str) -> tuple:
+    """(cuts, first attempt [s], last cause) from a SolverError's message."""
+    found = re.search(r"the step was cut (\d+) times from (\S+) s to below dt_min = \S+ s; last cause: (.*)$", message)
+    assert found, message
+    return int(found[1]), float(found[2]), found[3]
+
+
 def test_newton_divergence_is_a_solver_error_keeping_the_results(tmp_path):
-    # One Newton iteration allowed and no room to cut: the first step fails.
+    # One Newton iteration allowed, to a residual of 1e-14 of the force scale: no step
+    # converges, and the step control halves the step from its first attempt (the error
+    # estimate's, 9e-5 s) down to dt_min on Newton's failures. (A step error
+    # `tolerance=1e-14` would instead start the steps at dt_min: one cut, no halving.)
     with pytest.raises(es.SolverError) as info:
-        torqued(5e-3).run(t_end=0.01, dt=1e-3, max_iterations=1, tolerance=1e-14, dt_min=0.5e-6,
+        torqued(5e-3).run(t_end=0.01, dt=1e-3, max_iterations=1, newton_tolerance=1e-14, dt_min=0.5e-6,
                           out=tmp_path / "run.h5")
     error = info.value
     assert error.time == 0.0 and len(error.residuals) >= 1
+    cuts, first, cause = newton_cuts(str(error))
+    assert cause == "no convergence in 1 iterations" and first > 100 * 0.5e-6 and cuts >= 5
     assert error.results.state == "failed" and error.results.time.tolist() == [0.0]
     back = es.Results.load(tmp_path / "run.h5")
     assert back.state == "failed" and back.message == str(error) and back.time.tolist() == [0.0]
@@ -223,19 +238,71 @@ def test_a_failing_load_callable_is_a_value_error_keeping_the_results(callable_,
     assert back.state == "failed" and fragment in back.message and back.time[-1] == pytest.approx(0.002)
 
 
-def test_ctrl_c_returns_the_results_so_far_as_interrupted(tmp_path):
+def test_ctrl_c_keeps_the_results_and_stops_a_loop_of_runs(tmp_path):
     # Ctrl-C during the step after t = 2.5 ms, landing inside the load's callable as
     # Python's SIGINT handler raises it (raised directly: a process started with SIGINT
-    # ignored, a background job of a shell script, has no such handler): run() returns,
-    # not raises.
+    # ignored, a background job of a shell script, has no such handler): run() keeps every
+    # output so far, in err.results and in the file (both "interrupted"), and raises the
+    # KeyboardInterrupt again, so that a loop over runs stops at the first.
     def moment(t):
         if t > 0.0025:
             raise KeyboardInterrupt
         return 1e-3
 
-    res = torqued(moment).run(t_end=0.005, dt=1e-3, output_interval=1e-3, out=tmp_path / "run.h5")
+    started = []
+    with pytest.raises(KeyboardInterrupt) as info:
+        for k in range(3):
+            started.append(k)
+            torqued(moment).run(t_end=0.005, dt=1e-3, output_interval=1e-3, out=tmp_path / f"run_{k}.h5")
+    assert started == [0]
+    res = info.value.results
     assert res.state == "interrupted" and res.interrupted and res.time[-1] == pytest.approx(0.002)
-    assert es.Results.load(tmp_path / "run.h5").state == "interrupted"
+    back = es.Results.load(tmp_path / "run_0.h5")
+    assert back.state == "interrupted" and back.time.tolist() == res.time.tolist()
+
+
+INTERRUPT_AT = [None]  # the time after which `sigint_moment` sends SIGINT to its process (None: never)
+
+
+def sigint_moment(t):
+    if INTERRUPT_AT[0] is not None and t > INTERRUPT_AT[0]:
+        INTERRUPT_AT[0] = None
+        os.kill(os.getpid(), signal.SIGINT)  # Ctrl-C, delivered by the kernel mid-step
+    return 3e-3 * math.sin(2 * math.pi * t / 0.05)
+
+
+def test_sigint_during_a_run_with_interpolated_outputs_resumes_to_the_uninterrupted_result(tmp_path,
+                                                                                           sigint_raises):
+    # A real SIGINT in the step after t = 25.1 ms, with outputs every 0.5 ms and the steps
+    # of the error control (~0.9 ms) covering them (interpolated): the run stops after the
+    # output in progress with KeyboardInterrupt and the results up to there, the last output
+    # inside a step; the file resumes from there to the uninterrupted run's outputs and end
+    # state (1e-10 relative).
+    def sim():
+        return es.Simulation(BODY, SVK, es.RoughPlane(), loads=[es.EndTorque("tail", sigint_moment)],
+                             integrator="hht", alpha=-0.3)
+
+    run = dict(t_end=0.04, output_interval=0.5e-3)
+    INTERRUPT_AT[0] = 0.0251
+    with pytest.raises(KeyboardInterrupt) as info:
+        sim().run(**run, out=tmp_path / "interrupted.h5")
+    assert INTERRUPT_AT[0] is None  # it was the SIGINT
+    kept = info.value.results
+    full = sim().run(**run)
+    assert kept.state == "interrupted" and 0.0245 <= kept.time[-1] <= 0.026
+    assert np.abs(full.step_time - kept.time[-1]).min() > 1e-5  # the last output is inside a step
+    resumed = sim().run(**run, resume=tmp_path / "interrupted.h5")
+    assert resumed.state == "complete" and resumed.time[0] == kept.time[-1]
+    assert_resumed_as_uninterrupted(resumed, full)
+
+
+def assert_resumed_as_uninterrupted(resumed, full):
+    """Every output of `resumed` equals the uninterrupted run's at its time (1e-10 relative)."""
+    at = np.searchsorted(full.time, resumed.time - 1e-12)
+    np.testing.assert_allclose(full.time[at], resumed.time, rtol=0, atol=1e-12)
+    for name in ("displacements", "velocities"):
+        reference = getattr(full, name)[at]
+        assert np.abs(getattr(resumed, name) - reference).max() < 1e-10 * np.abs(reference).max(), name
 
 
 KILLED_RUN = textwrap.dedent("""
@@ -243,6 +310,7 @@ KILLED_RUN = textwrap.dedent("""
     import elastoslide as es
 
     mode, path, out = sys.argv[1], sys.argv[2], sys.argv[3]
+    dt, output_interval = (None if sys.argv[4] == "none" else float(sys.argv[4])), float(sys.argv[5])
 
     def moment(t):
         if mode == "killed" and t > 0.0251:
@@ -252,17 +320,25 @@ KILLED_RUN = textwrap.dedent("""
     body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(10, 1, 1))
     sim = es.Simulation(body, es.StVenantKirchhoff(young=1.7e8, poisson=0.48, density=1.7e3), es.RoughPlane(),
                         loads=[es.EndTorque("tail", moment)], integrator="hht", alpha=-0.3)
-    sim.run(t_end=0.04, dt=1e-3, output_interval=0.005, out=out, resume=path if mode == "resume" else None)
+    sim.run(t_end=0.04, dt=dt, output_interval=output_interval, out=out, resume=path if mode == "resume" else None)
     """)
 
 
-def test_kill_9_leaves_a_running_file_that_resumes_to_the_uninterrupted_result(tmp_path):
+def killed_run(tmp_path, dt, output_interval):
+    """A runner of KILLED_RUN in a subprocess: (mode, out file, resume file) -> CompletedProcess."""
     script = tmp_path / "run.py"
     script.write_text(KILLED_RUN)
 
     def run(mode, out, resume="-"):
-        return subprocess.run([sys.executable, str(script), mode, str(resume), str(tmp_path / out)],
-                              capture_output=True, text=True, timeout=120)
+        return subprocess.run([sys.executable, str(script), mode, str(resume), str(tmp_path / out), str(dt).lower(),
+                               str(output_interval)], capture_output=True, text=True, timeout=120)
+
+    return run
+
+
+def test_kill_9_leaves_a_running_file_that_resumes_to_the_uninterrupted_result(tmp_path):
+    # Outputs every 5 ms, steps of at most 1 ms: the outputs are step ends (landed on).
+    run = killed_run(tmp_path, 1e-3, 0.005)
 
     killed = run("killed", "killed.h5")
     assert killed.returncode == -signal.SIGKILL, killed.stderr
@@ -276,6 +352,25 @@ def test_kill_9_leaves_a_running_file_that_resumes_to_the_uninterrupted_result(t
     for name in ("displacements", "velocities"):
         end, reference = getattr(resumed, name)[-1], getattr(full, name)[-1]
         assert np.abs(end - reference).max() < 1e-10 * np.abs(reference).max(), name
+
+
+def test_kill_9_after_an_interpolated_output_resumes_to_the_uninterrupted_result(tmp_path):
+    # Outputs every 0.5 ms, no step cap: the error control's steps (~0.9 ms) cover the
+    # outputs, which are interpolated; the kill in the step after 25.1 ms leaves the last
+    # output inside a step (its checkpoint is the state of the step that covered it), and
+    # the resumed run reaches every later output of the uninterrupted run (1e-10 relative).
+    run = killed_run(tmp_path, None, 0.5e-3)
+    killed = run("killed", "killed.h5")
+    assert killed.returncode == -signal.SIGKILL, killed.stderr
+    left = es.Results.load(tmp_path / "killed.h5")
+    assert left.state == "running" and 0.02 < left.time[-1] < 0.0251
+    assert run("resume", "resumed.h5", tmp_path / "killed.h5").returncode == 0
+    assert run("full", "full.h5").returncode == 0
+    resumed, full = es.Results.load(tmp_path / "resumed.h5"), es.Results.load(tmp_path / "full.h5")
+    assert len(full.time) == 81 and len(full.step_time) < 60  # outputs denser than the steps
+    assert np.abs(full.step_time - left.time[-1]).min() > 1e-5  # the last output kept lies inside a step
+    assert resumed.state == full.state == "complete" and resumed.time[0] == left.time[-1]
+    assert_resumed_as_uninterrupted(resumed, full)
 
 
 def test_plot_says_a_run_never_finished(tmp_path, capsys):
@@ -371,10 +466,72 @@ def test_resume_refuses_a_checkpoint_of_another_specification(row, checkpoint):
 
 
 def test_resume_refuses_a_t_end_not_after_the_checkpoint(checkpoint):
-    for t_end in (0.004, 0.003):
-        with pytest.raises(ValueError, match="is not after the checkpoint .* at t = 0.004 s: nothing to resume"):
+    for t_end in (0.004, 0.003, 0.004 + 5e-13):
+        with pytest.raises(es.NothingToResume, match="is not after the checkpoint .* at t = 0.004 s: nothing to resume"):
             base().run(t_end=t_end, dt=1e-3, output_interval=2e-3, resume=checkpoint)
     assert base().run(t_end=0.006, dt=1e-3, output_interval=2e-3, resume=checkpoint).time[-1] == pytest.approx(0.006)
+
+
+def test_resume_to_the_checkpoints_time_is_refused_at_late_times_too(tmp_path):
+    # One rule at every time: a t_end within the core's landing tolerance, 1e-12 max(1, t),
+    # of the checkpoint's time is that time, and refused. At t = 10.02 s a t_end 5e-12 s
+    # later was accepted before, as a no-op returning 2 outputs without a step (the resume
+    # compared with 1e-12 s, the core lands within 1e-11 s there).
+    def sim():
+        return es.Simulation(BODY, SVK, es.RoughPlane())  # at rest on the floor: a few long steps
+
+    sim().run(t_end=10.02, output_interval=0.5, out=tmp_path / "run.h5")
+    for t_end in (10.02, 10.02 + 5e-12, 10.0):
+        with pytest.raises(es.NothingToResume, match=r"at t = 10.02 s: nothing to resume"):
+            sim().run(t_end=t_end, output_interval=0.5, resume=tmp_path / "run.h5")
+    later = sim().run(t_end=10.03, output_interval=0.5, resume=tmp_path / "run.h5")
+    assert later.time.tolist() == pytest.approx([10.02, 10.03], abs=1e-12) and len(later.step_dt) >= 1
+
+
+CLI_IN_A_TERMINAL = textwrap.dedent("""
+    import signal, sys
+    # SIGINT raises KeyboardInterrupt, as in a terminal (a background job of a shell script
+    # starts with SIGINT ignored, and Python then installs no handler).
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    from elastoslide.cli import main
+    sys.exit(main(sys.argv[1:]))
+    """)
+
+
+def test_cli_ctrl_c_is_exit_code_130_with_the_results_kept_and_plotted(tmp_path):
+    # `elastoslide run` of a long case, Ctrl-C (SIGINT) once it writes outputs: exit code
+    # 130, one line, and the run directory holds the outputs so far ("interrupted"),
+    # their figures and the summary.
+    # Outputs every 0.1 s (50 steps each). run() takes the SIGINT after the output in
+    # progress: a KeyboardInterrupt raised wherever the signal lands would be lost in a
+    # weakref callback of h5py's while an output is written (seen: the run went on to its
+    # end and exited with 0).
+    config = tmp_path / "case.toml"
+    config.write_text(SMALL.replace("t_end = 0.004", "t_end = 20.0").replace("output_interval = 2e-3",
+                                                                             "output_interval = 0.1"))
+    script = tmp_path / "cli.py"
+    script.write_text(CLI_IN_A_TERMINAL)
+    out = tmp_path / "out"
+    process = subprocess.Popen([sys.executable, str(script), "run", str(config), "--out", str(out), "--quiet"],
+                               stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 60
+        while not (out / "results.h5").exists() and process.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+        time.sleep(1.0)  # outputs are being written
+        assert process.poll() is None, process.stderr.read()
+        process.send_signal(signal.SIGINT)
+        _, err = process.communicate(timeout=120)
+    finally:
+        process.kill()
+    assert process.returncode == 130, err
+    last = err.strip().splitlines()[-1]
+    assert last.startswith("elastoslide: interrupted (Ctrl-C): results up to t = "), err
+    kept = es.Results.load(out / "results.h5")
+    assert kept.state == "interrupted" and 0.1 <= kept.time[-1] < 20.0
+    assert f"up to t = {kept.time[-1]:g} s are kept" in last
+    assert json.loads((out / "summary.json").read_text())["state"] == "interrupted"
+    assert (out / "com.png").exists()
 
 
 def test_cli_solver_failure_is_exit_code_1_with_the_results_kept_and_plotted(tmp_path, capsys):
