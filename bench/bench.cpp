@@ -835,6 +835,10 @@ struct WorkloadRun {
   double peak_rss_mib = 0;        // the process's peak resident memory during the run
 };
 
+/// A workload run longer than this is stopped and reported as not completed (the tipping
+/// floor W9 would otherwise hold the bench for hours) [s].
+constexpr double workload_wall_budget = 300;
+
 /// Runs `w` with `options`, sampling the CoM and the rotation every sample_interval.
 WorkloadRun run_workload(const workloads::Workload& w, const SimulationOptions& options) {
   WorkloadRun out;
@@ -842,6 +846,11 @@ WorkloadRun run_workload(const workloads::Workload& w, const SimulationOptions& 
   Simulation sim(w.mesh, w.material, ElementTechnology::stabilized,
                  FloorSpec{w.floor}, w.loads, options);
   const auto start = Clock::now();
+  sim.set_step_callback([&] {
+    if (seconds_since(start) > workload_wall_budget)
+      throw std::runtime_error("stopped after the bench's wall budget of " + std::to_string(workload_wall_budget) +
+                               " s at t = " + std::to_string(sim.time()) + " s");
+  });
   sim.initialize(nullptr, nullptr);
   out.initialize_seconds = seconds_since(start);
   auto sample = [&](const Snapshot& s) {
@@ -906,7 +915,9 @@ void workloads_section(Json& json, bool quick, int threads, const std::vector<st
     tight.steps.tolerance = defaults.steps.tolerance / 100;
     tight.newton.residual_tolerance = 1e-12;
     const WorkloadRun run = run_workload(w, defaults);
-    const WorkloadRun reference = run_workload(w, tight);
+    WorkloadRun reference;  // not run when the defaults did not complete: nothing to compare
+    if (run.failure.empty()) reference = run_workload(w, tight);
+    else reference.failure = "not run: the run with the defaults did not complete";
     std::cerr << "[bench] " << name << ": " << run.wall_seconds << " s, " << run.steps << " steps (reference "
               << reference.wall_seconds << " s)\n";
     const double com_error = relative_history_difference(

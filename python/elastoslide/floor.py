@@ -69,10 +69,10 @@ class RoughPlane:
         ``"bilateral"`` (the paper): the bottom face stays on the plane, u_Y = 0 there.
         ``"unilateral"``: the bottom nodes may leave the plane and touch down again; the
         normal force of each is a penalty, N = k A max(0, −gap), computed inside each
-        Newton iteration (cpp/elastoslide/contact/penalty_contact.hpp); friction uses the
-        normal force of the step's start (lagged one step, as Incremental Potential Contact
-        does), so that the step matrix stays symmetric and Newton does not cycle where
-        points open and close. ``normal_pressure`` must then stay ``"weight"`` (it is not used). A run starts
+        Newton iteration (cpp/elastoslide/contact/penalty_contact.hpp); friction takes
+        lagged normal forces (the step start's, then the solution's, the step solved again
+        until they stay, as Incremental Potential Contact lags them), so that the step
+        matrix stays symmetric and Newton does not cycle where points open and close. ``normal_pressure`` must then stay ``"weight"`` (it is not used). A run starts
         from the static equilibrium on the contact (lift-off included), or from a given
         displacement, e.g. above the plane.
     contact_stiffness : float

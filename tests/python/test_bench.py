@@ -187,3 +187,26 @@ def test_control(report):
     assert c["parameters"] == 16 and c["t_end"] == 0.05
     for key in ("steps", "forward_seconds", "gradient_seconds", "gradient_over_forward", "gradient_norm"):
         assert positive(c[key]), (key, c[key])
+
+
+@pytest.mark.slow
+def test_the_workloads_hold_one_percent_of_their_references():
+    # The workloads as users run them (full length, the public defaults) against their
+    # reference runs at 1/100 of the step tolerance: the CoM and rotation histories within
+    # 1 % of the reference's largest excursion (the bench's within_1_percent). W3's CoM is
+    # the documented miss (1.5-1.6 %: events of many points stopping together, first order
+    # in the step): its rotation, the motion the program makes, holds 1 %, its CoM 2 %.
+    # W6 (160x8x8) and W9 (the tipping floor, which does not complete in useful time) are
+    # left to the bench.
+    if not BENCH.is_file():
+        pytest.skip(f"{BENCH} is not built (run `make install` first)")
+    done = subprocess.run([str(BENCH), "--only", "workloads", "--workloads", "W1,W2,W3,W4,W5,W7,W8"],
+                          capture_output=True, text=True, timeout=1800)
+    assert done.returncode == 0, done.stderr
+    cases = {c["name"]: c for c in json.loads(done.stdout)["workloads"]["cases"]}
+    for name, c in cases.items():
+        assert c["completed"] and c["reference_completed"], name
+        if name == "W3":
+            assert c["rotation_error"] <= 0.01 and c["com_error"] <= 0.02, c
+        else:
+            assert c["within_1_percent"], c

@@ -193,12 +193,27 @@ void Simulation::set_up_unilateral_contact(const std::string& face_set) {
   }
   unilateral_normal_.assign(nc, 0);
   accepted_normal_.assign(nc, 0);
+  friction_normal_.assign(nc, 0);
+}
+
+bool Simulation::update_friction_normals() {
+  if (friction_normal_.empty()) return false;
+  // Stay: within 1e-3 of the mean weight share, the friction of each point within 1e-3 of
+  // its Coulomb bound at rest.
+  const Scalar share = model_->total_mass() * loads_.gravity / friction_normal_.size();
+  Scalar change = 0;
+  for (std::size_t c = 0; c < friction_normal_.size(); ++c)
+    change = std::max(change, std::abs(unilateral_normal_[c] - friction_normal_[c]));
+  if (change <= 1e-3 * share) return false;
+  friction_normal_ = unilateral_normal_;  // Newton's last evaluation: at the solution
+  return true;
 }
 
 void Simulation::set_accepted_normals(const VecX& u, const LoadState& loads) {
   if (accepted_normal_.empty()) return;
   model_->displacement_from_free(u, loads, u_full_);
   for (std::size_t c = 0; c < accepted_normal_.size(); ++c) accepted_normal_[c] = unilateral_normal(u_full_, c);
+  friction_normal_ = accepted_normal_;
 }
 
 Scalar Simulation::unilateral_normal(const NodeArray& u, std::size_t c) const {
@@ -282,11 +297,12 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
     }
   // "reaction": the constraint's reaction at the last accepted state (lagged one step, so
   // Newton's tangent stays consistent and the normal force cannot feed back within a step).
-  // Unilateral: friction under the normal forces of the state the step starts from (lagged
-  // one step, as Incremental Potential Contact lags them: Li et al., ACM TOG 39(4) 2020,
-  // §5.1), so that it does not couple to u_Y within the step: its tangent has no ∂N/∂u
-  // term, which made it non-symmetric and let Newton cycle where points open and close.
-  const std::vector<Scalar>& normal = unilateral ? accepted_normal_
+  // Unilateral: friction under lagged normal forces (those of the step's start, then of its
+  // last solve: newmark_step(), as Incremental Potential Contact lags them: Li et al., ACM
+  // TOG 39(4) 2020, §5.1), so that it does not couple to u_Y within a solve: its tangent
+  // has no ∂N/∂u term, which made it non-symmetric and let Newton cycle where points open
+  // and close.
+  const std::vector<Scalar>& normal = unilateral ? friction_normal_
                                       : plane_->normal_pressure == NormalPressure::weight ? weight_normal_
                                                                                           : reaction_normal_;
   last_normal_ = normal;
@@ -579,7 +595,7 @@ struct Simulation::NewmarkSystem {
     p.mass_scale = mass_scale;
     p.u = u;
     p.v = v;
-    p.reaction_normal = sim.accepted_normal_.empty() ? sim.reaction_normal_ : sim.accepted_normal_;
+    p.reaction_normal = sim.friction_normal_.empty() ? sim.reaction_normal_ : sim.friction_normal_;
     if (sim.iterating_) sim.drags_.accepted_drags(p.drag);
     else p.drag.clear();
     p.field_coefficients = sim.field_coefficients_;
@@ -623,7 +639,23 @@ bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
   inverted_element_ = -1;
   start_friction_iterates(friction_, midpoint ? 0.5 * system.cm : (1 - p.alpha_m) * system.cm);
   if (contact_) state_changes_.start(contact_->nodes().size());
+  friction_normal_ = accepted_normal_;  // a rejected attempt may have updated them
   newton_solve(system, x_, tangent_, *solver_, reference, options_.newton, reusable, report, newton_work_);
+  // Unilateral contact: solve again under the normal forces of the solution until they stay
+  // (IPC's lagged updates), so that the step's friction is the implicit one's and its
+  // error is the step control's. Each update continues from the last solution with the
+  // factor it holds.
+  for (int update = 0; report.converged && update < 4 && update_friction_normals(); ++update) {
+    const int iterations = report.iterations, factorizations = report.factorizations;
+    const double factoring = report.factorization_seconds, solving = report.solve_seconds;
+    earlier_norms_ = report.residual_norms;
+    newton_solve(system, x_, tangent_, *solver_, reference, options_.newton, true, report, newton_work_);
+    report.iterations += iterations;
+    report.factorizations += factorizations;
+    report.factorization_seconds += factoring;
+    report.solve_seconds += solving;
+    report.residual_norms.insert(report.residual_norms.begin(), earlier_norms_.begin(), earlier_norms_.end());
+  }
   const bool iterated = iterating_;
   iterating_ = false;
   if (report.factorizations > 0) std::swap(factored_, evaluated_);
@@ -729,6 +761,7 @@ void Simulation::accept(const LoadState& loads) {
       if (eq >= 0) external += (accepted_normal_[c] + end) * (u[eq] - u_[eq]);
       accepted_normal_[c] = end;
     }
+    friction_normal_ = accepted_normal_;
   }
   energy_.external_work += 0.5 * external;
   energy_.active_work += 0.5 * active;
@@ -883,7 +916,7 @@ void Simulation::restore(const SimulationState& s) {
     // Factor the tangent the run held, with the normal forces of its time ("reaction"
     // mode; set from the state below).
     reaction_normal_ = p.reaction_normal;
-    if (!accepted_normal_.empty()) accepted_normal_ = p.reaction_normal;  // unilateral: the step's lagged N_a
+    if (!friction_normal_.empty()) friction_normal_ = p.reaction_normal;  // unilateral: the step's lagged N_a
     VecX residual;
     if (!p.drag.empty()) {
       require(contact_ && p.drag.size() == contact_->nodes().size(), "the checkpoint's friction iterates are malformed");

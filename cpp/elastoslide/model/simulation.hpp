@@ -209,7 +209,8 @@ public:
   /// The step the controller would take next [s].
   Scalar step_size() const { return controller_.next(); }
   const std::vector<StepRecord>& steps() const { return steps_; }
-  /// Newton's report of the last step attempted (accepted or not).
+  /// Newton's report of the last step attempted (accepted or not); on unilateral contact
+  /// its solves under the updated normal forces of friction one after the other.
   const NewtonReport& last_newton_report() const { return report_; }
   /// Wall time and counts of assembly, factorization and solve over all advance() calls.
   const RunTimings& timings() const { return timings_; }
@@ -305,6 +306,10 @@ private:
   /// Unilateral contact: the N_a of the state at the free displacement u, the friction's
   /// normal forces for the step from it.
   void set_accepted_normals(const VecX& u, const LoadState& loads);
+  /// Unilateral contact: the friction's normal forces to those of Newton's last evaluation
+  /// (a step's solution), if they moved by more than 1e-3 of the mean weight share; true
+  /// if so (the step is then solved again).
+  bool update_friction_normals();
 
   std::unique_ptr<Model> model_;
   /// The body's rotation about Y, by which a reused factor is turned with a spinning body
@@ -322,10 +327,10 @@ private:
   std::vector<Scalar> weight_normal_;                    // N_a in "weight" mode
   std::vector<Scalar> reaction_normal_;                  // N_a in "reaction" mode, from the last accepted state
   // Unilateral contact (empty otherwise): per point the Y equation, its diagonal slot, the
-  // penalty k A_a [N/m]; N_a at the last evaluation; N_a at the accepted state (the
-  // friction's normal force for the step from it).
+  // penalty k A_a [N/m]; N_a at the last evaluation; N_a at the accepted state; the lagged
+  // N_a friction takes (the accepted state's, then a step's last solution's).
   std::vector<Index> normal_equations_, normal_slots_;
-  std::vector<Scalar> normal_stiffness_, unilateral_normal_, accepted_normal_;
+  std::vector<Scalar> normal_stiffness_, unilateral_normal_, accepted_normal_, friction_normal_;
 
   StepController controller_;
   Scalar size_ = 0;  // the body's largest extent [m]: the error tolerance's length
@@ -371,6 +376,7 @@ private:
   std::vector<Vec2> field_places_;
   bool consistent_tangent_ = false;  // step_jacobian(): the exact tangent whatever the options
   ContactStateChanges state_changes_;  // the contact points' states over a step's Newton evaluations
+  std::vector<Scalar> earlier_norms_;  // a step's residual norms before an update of the friction's normal forces
   Index inverted_element_ = -1;      // the element that made the last inadmissible evaluation so
   std::function<void()> step_callback_;  // set_step_callback()
 };
