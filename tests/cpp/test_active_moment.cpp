@@ -16,6 +16,7 @@
 #include "elastoslide/mesh/box_mesh.hpp"
 #include "elastoslide/model/simulation.hpp"
 #include "elastoslide/model/static_solver.hpp"
+#include "validation_record.hpp"
 #include "fd_check.hpp"
 
 using namespace elastoslide;
@@ -173,7 +174,8 @@ TEST(ActiveMoment, UniformMomentRollsAClampedBeamIntoTheElastica) {
     const Scalar theta = 2 * M_PI * r.load_factors[k];
     const Scalar error = std::hypot(tip[0] - l * (1 - std::cos(theta)) / theta, tip[2] - l * std::sin(theta) / theta) / l;
     std::cout << "[active roll-up 40x2x2] theta/pi = " << theta / M_PI << "  tip error / l = " << error << "\n";
-    EXPECT_LT(error, k == 4 ? 0.005 : 0.02);
+    validation::below(k == 4 ? "active_roll_up.tip_error_quarter_turn" : "active_roll_up.tip_error_half_turn", error,
+                      k == 4 ? 0.005 : 0.02);
   }
 }
 
@@ -264,9 +266,9 @@ TEST(ActiveMoment, FloatingBodyKeepsItsCentreOfMassAndZeroAngularMomentum) {
             << "\n[active, floating] trapezoidal: max |com - com0| / l = " << trap.com_drift / l
             << "  max |L| / sum m|r||v| = " << trap.angular_momentum << "\n";
   EXPECT_GT(mid.bend, 0.01 * l);  // the body does move
-  EXPECT_LT(mid.com_drift, 1e-9 * l);
-  EXPECT_LT(mid.angular_momentum, 1e-9);
-  EXPECT_LT(trap.com_drift, 1e-9 * l);
+  validation::below("muscles_floating.midpoint_com_drift", mid.com_drift / l, 1e-9);
+  validation::below("muscles_floating.midpoint_angular_momentum", mid.angular_momentum, 1e-9);
+  validation::below("muscles_floating.trapezoidal_com_drift", trap.com_drift / l, 1e-9);
 }
 
 TEST(ActiveMoment, BadFieldsAreRejected) {

@@ -10,6 +10,7 @@
 
 #include "elastoslide/mesh/box_mesh.hpp"
 #include "elastoslide/model/simulation.hpp"
+#include "validation_record.hpp"
 
 using namespace elastoslide;
 
@@ -63,10 +64,10 @@ Slide slide(const HexMesh& mesh, NormalPressure pressure, IntegratorParameters i
 TEST(SlidingBlock, StopsAtTheCoulombDistanceAndTime) {
   // 0.02 m cube: v0²/(2μg) and v0/(μg) within 1 %.
   const Slide r = slide(make_beam_mesh(0.02, 0.02, 0.02, 2, 2, 2), NormalPressure::weight, trapezoidal());
-  EXPECT_NEAR(r.distance, 0.25 / (2 * g), 0.01 * 0.25 / (2 * g));
-  EXPECT_NEAR(r.stop, 0.5 / g, 0.01 * 0.5 / g);
+  validation::near_relative("sliding_block.distance", r.distance, 0.25 / (2 * g), 0.01, "m");
+  validation::near_relative("sliding_block.stop_time", r.stop, 0.5 / g, 0.01, "s");
   // All kinetic energy went into friction.
-  EXPECT_NEAR(r.dissipation, r.initial_kinetic, 1e-3 * r.initial_kinetic);
+  validation::near_relative("sliding_block.dissipation", r.dissipation, r.initial_kinetic, 1e-3, "J");
   std::cout << "[sliding block] distance " << r.distance << " m (v0^2/2mug = " << 0.25 / (2 * g) << "), stop "
             << r.stop << " s (v0/mug = " << 0.5 / g << ")\n";
 }
@@ -80,8 +81,8 @@ TEST(ContactReaction, SlidingBlockStopsAtTheCoulombDistance) {
   const Slide r = slide(make_beam_mesh(0.02, 0.02, 0.004, 4, 4, 1), NormalPressure::reaction, hht(-0.3));
   std::cout << "[sliding block, reaction] distance " << r.distance << " m (v0^2/2mug = " << 0.25 / (2 * g)
             << "), stop " << r.stop << " s (v0/mug = " << 0.5 / g << ")\n";
-  EXPECT_NEAR(r.distance, 0.25 / (2 * g), 0.01 * 0.25 / (2 * g));
-  EXPECT_NEAR(r.stop, 0.5 / g, 0.01 * 0.5 / g);
+  validation::near_relative("sliding_block_reaction.distance", r.distance, 0.25 / (2 * g), 0.01, "m");
+  validation::near_relative("sliding_block_reaction.stop_time", r.stop, 0.5 / g, 0.01, "s");
 }
 
 TEST(ContactReaction, AtRestTheReactionsCarryTheWeight) {
@@ -127,8 +128,8 @@ TEST(RotationThreshold, BelowTheFrictionMomentOnlyCreeps) {
   // Creep of order ε = 1e-4 m/s: with the regularized law the steady creep at 0.9 of the
   // threshold has its tip at about 1.8 ε (rotation rate ε / r*, r*² = 0.075 l²).
   const Scalar omega = r.angular_momentum / r.inertia, creep = 1e-4 / 0.05;
-  EXPECT_LT(std::abs(omega), 10 * creep);  // measured 4.7 ε/(l/2); above the threshold ω ≈ 11 rad/s by then
-  EXPECT_LT(std::abs(r.angle), 1e-2);  // vs ≈ 1 rad in the same time above the threshold
+  validation::below("rotation_threshold.creep_rate", std::abs(omega), 10 * creep, "rad/s");  // measured 4.7 ε/(l/2); above the threshold ω ≈ 11 rad/s by then
+  validation::below("rotation_threshold.creep_angle", std::abs(r.angle), 1e-2, "rad");  // vs ≈ 1 rad in the same time above the threshold
   std::cout << "[rotation 0.9 threshold] rotation rate " << omega << " rad/s (epsilon/(l/2) = " << creep
             << "), angle after 0.2 s " << r.angle << " rad\n";
 }
@@ -139,7 +140,7 @@ TEST(RotationThreshold, AboveItSpinsUpAtTheNetMomentOverInertia) {
   const Scalar alpha = (r.moment - r.friction_moment) / r.inertia;
   // θ = ½ α t² for a body starting from rest.
   const Scalar measured = 2 * r.angle / (t * t);
-  EXPECT_NEAR(measured, alpha, 0.05 * alpha);
+  validation::near_relative("rotation_threshold.angular_acceleration", measured, alpha, 0.05, "rad/s²");
   std::cout << "[rotation 1.2 threshold] angular acceleration " << measured << " rad/s^2, (M - mu m g l/4)/J = "
             << alpha << "\n";
 }
@@ -155,7 +156,7 @@ TEST(RotationThreshold, SpinRateConvergesInMesh) {
   const Scalar d1 = std::abs(w2 - w1), d2 = std::abs(w3 - w2);
   std::cout << "[convergence mesh, spin-up] L_Y " << w1 << ", " << w2 << ", " << w3 << " kg m^2/s, observed order "
             << std::log2(d1 / d2) << "\n";
-  EXPECT_GT(std::log2(d1 / d2), 1.5);  // second order expected
+  validation::above("spin_up.mesh_order", std::log2(d1 / d2), 1.5);  // second order expected
 }
 
 // Free-free Euler–Bernoulli first bending mode w(Z), βl = 4.730, with w' and w''.
@@ -223,7 +224,7 @@ TEST(FloatingBeam, TrapezoidalRuleConservesEnergy) {
     const Energies e = sim->snapshot().energy;
     worst = std::max(worst, std::abs(e.external_work - (e.kinetic + e.strain - e0)) / e0);
   }
-  EXPECT_LT(worst, 1e-4);
+  validation::below("floating_beam.energy_error", worst, 1e-4);
   std::cout << "[energy, frictionless] max |W_ext - (K + U - E0)| / E0 over 200 steps = " << worst << "\n";
 }
 
@@ -249,7 +250,7 @@ TEST(FloatingBeam, FirstBendingPeriodIsEulerBernoulli) {
   }
   ASSERT_GE(crossings.size(), 3u);
   const Scalar measured = (crossings.back() - crossings.front()) / (crossings.size() - 1);
-  EXPECT_NEAR(measured, period, 0.03 * period);
+  validation::near_relative("floating_beam.first_period", measured, period, 0.03, "s");
   std::cout << "[free vibration 80x2x2] period " << measured * 1e3 << " ms, Euler-Bernoulli " << period * 1e3
             << " ms (" << 100 * (measured / period - 1) << " %)\n";
 }
@@ -293,7 +294,7 @@ TEST(PaperLikeRun, EnergyBalanceWithFriction) {
   // of the nonlinear elastic forces, large here because stuck nodes chatter (1.15e-3 of
   // W_ext at Δt = 2 ms with Newton converged to the force scale; the 6.8e-5 measured
   // before came from a Newton tolerance scaled by the predictor's residual).
-  EXPECT_LT(std::abs(e.numerical) / e.external_work, 2e-3);
+  validation::below("paper_run.energy_remainder", std::abs(e.numerical) / e.external_work, 2e-3);
   std::cout << "[energy, friction] W_ext " << e.external_work << " J, D " << e.friction_dissipation << " J, K + U - U0 "
             << e.kinetic + e.strain - e0 << " J, |remainder| / W_ext = " << std::abs(e.numerical) / e.external_work << "\n";
 }
@@ -317,10 +318,10 @@ TEST(PaperLikeRun, ConvergesInTimeStep) {
   // drag, time constant ~1e-5 s, is unresolved at these steps; measured 0.35, 2.5) whose
   // extrapolated error d3 r/(1 − r), r = d3/d2, is below 10 % of the travel.
   const Scalar order1 = std::log2(d1 / d2), order2 = std::log2(d2 / d3), ratio = d3 / d2;
-  EXPECT_GT(order1, 0.25);
-  EXPECT_GT(order2, 0.25);
-  EXPECT_LT(d3 * ratio / (1 - ratio), 0.1 * travel);
-  EXPECT_LT(d1, 0.1 * travel);
+  validation::above("paper_run.dt_order_coarse", order1, 0.25);
+  validation::above("paper_run.dt_order_fine", order2, 0.25);
+  validation::below("paper_run.dt_extrapolated_error", d3 * ratio / (1 - ratio) / travel, 0.1);
+  validation::below("paper_run.dt_coarse_difference", d1 / travel, 0.1);
 }
 
 // The sine-torque run turns the beam back and forth, and its CoM differences between
@@ -356,9 +357,9 @@ TEST(PaperLikeRun, NetStepConvergesInMesh) {
   const Scalar d1 = std::abs(mid - coarse), d2 = std::abs(fine - mid);
   std::cout << "[convergence mesh 10,20,40 x2x2, Program II ratchet] net lateral step " << coarse << ", " << mid << ", "
             << fine << " m; differences " << d1 << ", " << d2 << " m, observed order " << std::log2(d1 / d2) << "\n";
-  EXPECT_GT(std::abs(fine), 1e-6);
-  EXPECT_LT(d2, 0.5 * d1);
-  EXPECT_LT(d2, 1e-2 * std::abs(fine));
+  validation::above("ratchet.mesh_step", std::abs(fine), 1e-6, "m");
+  validation::below("ratchet.mesh_difference_ratio", d2 / d1, 0.5);
+  validation::below("ratchet.mesh_fine_difference", d2 / std::abs(fine), 1e-2);
 }
 
 TEST(PaperLikeRun, ConvergesInRegularization) {
@@ -367,7 +368,7 @@ TEST(PaperLikeRun, ConvergesInRegularization) {
                  fine = paper_run(40, 2e-3, 1e-5, damped);
   const Scalar d1 = com_shift(coarse, mid), d2 = com_shift(mid, fine);
   std::cout << "[convergence epsilon 1e-3,1e-4,1e-5, HHT -0.3] differences " << d1 << ", " << d2 << " m\n";
-  EXPECT_LT(d2, 0.5 * d1);
+  validation::below("paper_run.epsilon_difference_ratio", d2 / d1, 0.5);
 }
 
 TEST(PaperLikeRun, IncrementalSchemeDriftsFromNewton) {
@@ -381,9 +382,9 @@ TEST(PaperLikeRun, IncrementalSchemeDriftsFromNewton) {
   // account stays below 1 % of W_ext (measured −2.7e-5 J, of the order of the trapezoidal
   // rule's own energy error here, 2.6e-5 J).
   const Scalar w_ext = newton.end.energy.external_work;
-  EXPECT_GT(drift, 1e-6);
-  EXPECT_LT(drift, 1e-2);
-  EXPECT_LT(std::abs(paper_scheme.end.energy.numerical), 1e-2 * w_ext);
+  validation::above("incremental.drift_lower", drift, 1e-6, "m");
+  validation::below("incremental.drift_upper", drift, 1e-2, "m");
+  validation::below("incremental.energy_remainder", std::abs(paper_scheme.end.energy.numerical) / w_ext, 1e-2);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "elastoslide/mesh/box_mesh.hpp"
 #include "elastoslide/model/static_solver.hpp"
+#include "validation_record.hpp"
 
 using namespace elastoslide;
 
@@ -102,7 +103,9 @@ TEST(RollUp, SlenderBeamFollowsTheElastica) {
   const RollUp r = roll_up(mesh, material(false, 1.7e8, 0.0), ElementTechnology::stabilized, 0.1, 0.001, 0.001, 20);
   ASSERT_TRUE(r.result.completed) << r.result.failure;
   for (std::size_t k : {4u, 9u, 14u, 19u}) {
-    EXPECT_LT(r.tip_error(k, mesh), 0.01) << "theta = " << 2 * M_PI * r.result.load_factors[k];
+    const int quarter_turns = static_cast<int>(std::lround(4 * r.result.load_factors[k]));
+    validation::below("roll_up.slender_tip_error_" + std::to_string(quarter_turns) + "_quarter_turns",
+                      r.tip_error(k, mesh), 0.01);
     std::cout << "[roll-up 50x1x1 stabilized] theta/pi = " << 2 * r.result.load_factors[k]
               << "  tip error / l = " << r.tip_error(k, mesh) << "\n";
   }
@@ -118,7 +121,7 @@ TEST(RollUp, PlainElementLocksOnTheSlenderBeam) {
   const Scalar error = r.tip_error(9, mesh);  // θ = π
   std::cout << "[roll-up 50x1x1 plain] theta/pi = 1  tip error / l = " << error
             << "  end angle / (2 pi) = " << r.result.couple_angles.back()[0] / (2 * M_PI) << "\n";
-  EXPECT_GT(error, 0.3);
+  validation::above("roll_up.plain_tip_error_half_turn", error, 0.3);
   // End rotation about a third of the elastica's.
   EXPECT_LT(r.result.couple_angles.back()[0], 0.5 * 2 * M_PI);
 }
@@ -142,7 +145,7 @@ TEST(RollUp, DeadCoupleCannotCurlPastItsCosineLimit) {
   ASSERT_TRUE(r.completed) << r.failure;
   Scalar theta = 1.3;  // root of θ = 2π cos θ by Newton
   for (int k = 0; k < 50; ++k) theta -= (theta - 2 * M_PI * std::cos(theta)) / (1 + 2 * M_PI * std::sin(theta));
-  EXPECT_NEAR(r.couple_angles.back()[0], theta, 0.01 * theta);
+  validation::near_relative("dead_couple.end_angle", r.couple_angles.back()[0], theta, 0.01, "rad");
   std::cout << "[dead couple] end angle " << r.couple_angles.back()[0] << " rad, cosine limit " << theta << " rad\n";
 }
 
@@ -166,13 +169,15 @@ TEST_P(PaperBeamRollUp, ElasticaUpToTwoPi) {
     if (k < kept) std::cout << " " << r.tip_error(k, mesh);
   std::cout << "\n";
   ASSERT_GE(kept, 20u) << r.result.failure;  // the load for θ = π was reached
+  const std::string name = std::string("roll_up.paper_") + (neo_hookean ? "neo_hookean_" : "svk_") +
+                           (technology == ElementTechnology::plain ? "plain" : "stabilized");
   if (technology == ElementTechnology::stabilized) {
-    EXPECT_LT(r.tip_error(9, mesh), 0.02);   // θ = π/2
-    EXPECT_LT(r.tip_error(19, mesh), 0.02);  // θ = π
+    validation::below(name + "_tip_error_quarter_turn", r.tip_error(9, mesh), 0.02);  // θ = π/2
+    validation::below(name + "_tip_error_half_turn", r.tip_error(19, mesh), 0.02);    // θ = π
     EXPECT_TRUE(r.result.completed);         // and on to 2π without hourglassing
   } else {
     // Locking: at the load for θ = π the plain element is far off the elastica.
-    EXPECT_GT(r.tip_error(19, mesh), 0.1);
+    validation::above(name + "_tip_error_half_turn", r.tip_error(19, mesh), 0.1);
   }
 }
 

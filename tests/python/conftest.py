@@ -1,7 +1,28 @@
 """Shared fixtures: one local Dask cluster of 2 single-threaded worker processes for the
-tests of design studies and populations (started once, ~1 s)."""
+tests of design studies and populations (started once, ~1 s), and ``record_validation``,
+which asserts a validation row's tolerance and records its number for the docs."""
 
 import pytest
+
+from validation_report import record_fixture, write_report
+
+record_validation = record_fixture
+
+
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "validation: produces rows of the docs' validation page through the record_validation "
+                   "fixture (its number lands in build/validation/report.json)")
+    config.addinivalue_line("markers", "validation_report: checks of the validation report, run last")
+
+
+def pytest_collection_modifyitems(session, config, items):
+    # The report's checks (test_validation_report.py) after every test that records a row.
+    items.sort(key=lambda item: item.get_closest_marker("validation_report") is not None)
+
+
+def pytest_sessionfinish(session, exitstatus):
+    write_report()
 
 
 @pytest.fixture(scope="session")

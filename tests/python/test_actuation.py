@@ -53,22 +53,26 @@ def floating_wave_run(integrator):
     return sim.run(t_end=0.05, dt=1e-3, output_interval=5e-3, tolerance=1e-12)
 
 
-def test_active_moment_keeps_a_floating_body_in_place():
+@pytest.mark.validation
+def test_active_moment_keeps_a_floating_body_in_place(record_validation):
     res = floating_wave_run("midpoint")
     assert np.abs(res.displacements[:, :, 0]).max() > 1e-3 * 0.1  # it bends
     np.testing.assert_allclose(res.com, res.com[:1].repeat(len(res.time), 0), rtol=0, atol=1e-12)
     # Midpoint rule: angular momentum exact (measured 5e-17 kg·m²/s with Newton to 1e-12; the trapezoidal
     # rule gives 6e-11 here).
-    assert np.abs(res.angular_momentum).max() < 1e-13
+    record_validation("muscles_python.midpoint_angular_momentum", np.abs(res.angular_momentum).max(), tolerance=1e-13,
+                      unit="kg·m²/s")
 
 
-def test_muscle_work_goes_into_kinetic_and_strain_energy():
+@pytest.mark.validation
+def test_muscle_work_goes_into_kinetic_and_strain_energy(record_validation):
     res = floating_wave_run("trapezoidal")
     e = res.energy
     assert e["active_work"][-1] > 0
     assert e["external_work"][-1] == 0.0
     # Measured remainder 2.7e-6 of the muscle work.
-    assert abs(e["active_work"][-1] - (e["kinetic"][-1] + e["strain"][-1] - e["strain"][0])) < 1e-4 * e["active_work"][-1]
+    remainder = abs(e["active_work"][-1] - (e["kinetic"][-1] + e["strain"][-1] - e["strain"][0]))
+    record_validation("muscles_python.energy_remainder", remainder / e["active_work"][-1], tolerance=1e-4)
 
 
 def test_bad_actuation_inputs_name_the_problem():

@@ -65,8 +65,11 @@ def test_cholmod_is_refused_for_a_non_symmetric_tangent():
         es.Simulation(bar, STIFF, es.RoughPlane(lateral=2.0), gravity=G).run(t_end=1e-3, linear_solver="cholmod")
 
 
-@pytest.mark.parametrize("velocity, mu", [((0.0, 0.0, 0.1), 1.0), ((0.0, 0.0, -0.1), 1.5), ((0.1, 0.0, 0.0), 2.0)])
-def test_a_stiff_bar_stops_after_v0_over_mu_g(velocity, mu):
+@pytest.mark.validation
+@pytest.mark.parametrize("direction, velocity, mu", [("headward", (0.0, 0.0, 0.1), 1.0),
+                                                     ("tailward", (0.0, 0.0, -0.1), 1.5),
+                                                     ("across", (0.1, 0.0, 0.0), 2.0)])
+def test_a_stiff_bar_stops_after_v0_over_mu_g(direction, velocity, mu, record_validation):
     # Head-ward, tail-ward, across: the forward, backward, lateral coefficient (1 %).
     bar = es.Beam(length=0.04, width=0.01, height=0.01, divisions=(4, 1, 1))
     floor = es.RoughPlane(forward=1.0, backward=1.5, lateral=2.0)
@@ -75,7 +78,8 @@ def test_a_stiff_bar_stops_after_v0_over_mu_g(velocity, mu):
                                                          initial_velocity=velocity)
     speed = np.abs(res.com_velocity[:, 0] + res.com_velocity[:, 2])
     stop = res.time[np.argmax(speed < 1e-3 * v0)]
-    assert stop == pytest.approx(v0 / (mu * G), rel=0.01, abs=1e-4)
+    record_validation(f"body_frame_bar.stop_time_{direction}", stop, reference=v0 / (mu * G), tolerance=0.01,
+                      relation="rel", unit="s")
 
 
 def test_unilateral_contact_api_and_errors():
@@ -137,7 +141,8 @@ def test_contact_outputs_of_a_strip_lifted_at_its_head(tmp_path):
     plots.save_figure(plots.plot_contact_state(res), tmp_path / "contact_state.png")
 
 
-def test_snake_example_moves_headward_on_anisotropic_friction():
+@pytest.mark.validation
+def test_snake_example_moves_headward_on_anisotropic_friction(record_validation):
     # examples/snake_anisotropic.toml on a coarse mesh (20×1×1) for two periods: the wave
     # travels head to tail and the body moves head-ward (+Z), several times faster than on
     # the isotropic floor (README, "Snake gaits": 0.023 vs 0.0011 body lengths a period
@@ -154,10 +159,12 @@ def test_snake_example_moves_headward_on_anisotropic_friction():
         return res.com[-1, 2] - res.com[0, 2]
 
     snake, isotropic = advance(cfg.floor), advance(es.RoughPlane(mu=1.0))
-    assert snake > 1e-3 * 0.1 and snake > 5 * abs(isotropic)
+    record_validation("snake_preset.headward_advance", snake / 0.1, tolerance=1e-3, relation="above")
+    record_validation("snake_preset.over_isotropic", snake / abs(isotropic), tolerance=5, relation="above")
 
 
-def test_lifting_example_sidewinds_on_unilateral_contact():
+@pytest.mark.validation
+def test_lifting_example_sidewinds_on_unilateral_contact(record_validation):
     # examples/snake_lifting.toml on a coarse mesh (20×1×1) for two periods: the lift wave a
     # quarter period ahead of the in-plane wave raises parts of the body off the floor (gaps
     # of 0.56 mm, a tenth of the height) and turns the head-ward slither into a sideways
@@ -176,7 +183,9 @@ def test_lifting_example_sidewinds_on_unilateral_contact():
 
     lifting, flat = run(cfg.loads), run(cfg.loads[:1])
     across = lifting.com[-1, 0] - lifting.com[0, 0]
-    assert abs(across) > 0.1 * 0.1 and abs(across) > 20 * abs(flat.com[-1, 0] - flat.com[0, 0])
+    record_validation("lifting_preset.across", abs(across) / 0.1, tolerance=0.1, relation="above")
+    record_validation("lifting_preset.over_flat", abs(across) / abs(flat.com[-1, 0] - flat.com[0, 0]), tolerance=20,
+                      relation="above")
     assert lifting.gap.max() > 1e-4 and (lifting.contact_state == 0).any()
     assert flat.gap.max() <= 0 and not (flat.contact_state[1:] == 0).any()
 

@@ -85,7 +85,8 @@ def test_a_step_in_mu_is_the_patch_layout():
     assert difference <= v0 * 1e-4
 
 
-def test_a_bar_slides_down_a_friction_gradient_as_the_ode_says():
+@pytest.mark.validation
+def test_a_bar_slides_down_a_friction_gradient_as_the_ode_says(record_validation):
     # μ = μ0 + k (Z − Z0) along the path: the weight-shared normal force makes the net
     # friction μ(Z_com) m g (linear μ), so s'' = −g (μ0 + k s), s the distance slid:
     # s = (μ0/k)(cos ωt − 1) + (v0/ω) sin ωt, ω = √(g k), stopping at
@@ -103,9 +104,11 @@ def test_a_bar_slides_down_a_friction_gradient_as_the_ode_says():
     error = np.max(np.abs(s - exact)[sliding_phase]) / s_stop
     print(f"[friction field] gradient: stops at {stop:.4f} s (ODE {t_stop:.4f} s), slid {s[-1]:.5f} m "
           f"(ODE {s_stop:.5f} m), largest path error {error:.2e} of it")
-    assert stop == pytest.approx(t_stop, rel=0.01, abs=1e-3)
-    assert s[-1] == pytest.approx(s_stop, rel=0.01)
-    assert error <= 0.01
+    # as pytest.approx(t_stop, rel=0.01, abs=1e-3) asserted it: the larger of the two bounds
+    record_validation("friction_gradient.stop_time", stop, reference=t_stop, tolerance=max(0.01 * t_stop, 1e-3),
+                      relation="abs", unit="s")
+    record_validation("friction_gradient.distance", s[-1], reference=s_stop, tolerance=0.01, relation="rel", unit="m")
+    record_validation("friction_gradient.path_error", error, tolerance=0.01)
 
 
 @pytest.mark.parametrize("mu, anisotropic, message", [

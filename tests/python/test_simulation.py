@@ -13,16 +13,19 @@ import elastoslide as es
 G = 9.81
 
 
-def test_sliding_block_stops_at_the_coulomb_distance():
+@pytest.mark.validation
+def test_sliding_block_stops_at_the_coulomb_distance(record_validation):
     # Reference: v0²/(2μg) and v0/(μg) for a rigid block, within 1 %.
     block = es.Beam(length=0.02, width=0.02, height=0.02, divisions=(2, 2, 2))
     stiff = es.StVenantKirchhoff(young=1.7e10, poisson=0.48, density=1.7e3)
     sim = es.Simulation(block, stiff, floor=es.RoughPlane(mu=1.0), gravity=G)
     res = sim.run(t_end=0.07, dt=1e-4, output_interval=1e-4, initial_velocity=(0.0, 0.0, 0.5))
     distance = res.com[-1, 2] - res.com[0, 2]
-    assert distance == pytest.approx(0.25 / (2 * G), rel=0.01)
+    record_validation("sliding_block_python.distance", distance, reference=0.25 / (2 * G), tolerance=0.01,
+                      relation="rel", unit="m")
     stop = res.time[np.argmax(np.abs(res.com_velocity[:, 2]) < 1e-3 * 0.5)]
-    assert stop == pytest.approx(0.5 / G, rel=0.01)
+    record_validation("sliding_block_python.stop_time", stop, reference=0.5 / G, tolerance=0.01, relation="rel",
+                      unit="s")
     # The kinetic energy went into friction.
     assert res.energy["friction_dissipation"][-1] == pytest.approx(res.energy["kinetic"][0], rel=1e-3)
 
@@ -114,7 +117,8 @@ def test_failure_keeps_the_computed_results():
     assert partial.interrupted and partial.time[0] == 0.0 and partial.positions.shape[0] >= 1
 
 
-def test_nodal_force_accelerates_a_floating_body():
+@pytest.mark.validation
+def test_nodal_force_accelerates_a_floating_body(record_validation):
     # Newton's second law for the whole body: F_total = m a_com, so after t the CoM has
     # moved F t² / (2 m) (a constant force from rest).
     body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(10, 1, 1))
@@ -125,7 +129,8 @@ def test_nodal_force_accelerates_a_floating_body():
         t_end=0.02, dt=1e-3)
     mass = 1.7e3 * 0.1 * 0.005 * 0.005
     expected = len(head) * force[2] * 0.02**2 / (2 * mass)
-    assert res.com[-1, 2] - res.com[0, 2] == pytest.approx(expected, rel=1e-6)
+    record_validation("nodal_force.com_travel", res.com[-1, 2] - res.com[0, 2], reference=expected, tolerance=1e-6,
+                      relation="rel", unit="m")
     assert res.energy["external_work"][-1] == pytest.approx(res.energy["kinetic"][-1] + res.energy["strain"][-1],
                                                             rel=1e-3)
 
