@@ -7,7 +7,7 @@ BUILD := build/python
 DEBS := libeigen3-dev libsuitesparse-dev libopenblas-dev libgtest-dev
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup install test sanitize demo bench clean
+.PHONY: setup install test sanitize demo bench docs clean
 
 setup: $(VENV)/.setup-done
 
@@ -23,9 +23,29 @@ $(VENV)/.setup-done: pyproject.toml Makefile
 install: setup
 	$(PY) -m pip install -q --no-build-isolation ".[test]"
 
+# Both suites record the validation page's numbers as they assert them: ctest appends the C++
+# rows to build/validation/cpp.jsonl, pytest merges them with its own into
+# build/validation/report.json (tests/python/validation_report.py), which `make docs` renders.
+VALIDATION := build/validation
 test: install
-	OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 $(VENV)/bin/ctest --test-dir $(BUILD) --output-on-failure -j2
+	rm -f $(VALIDATION)/cpp.jsonl && mkdir -p $(VALIDATION)
+	ELASTOSLIDE_VALIDATION_DIR=$(CURDIR)/$(VALIDATION) OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 \
+	  $(VENV)/bin/ctest --test-dir $(BUILD) --output-on-failure -j2
 	$(PY) -m pytest -q
+
+# The validation report comes from the test suite; without one, `make docs` runs `make test` first.
+$(VALIDATION)/report.json:
+	$(MAKE) test
+
+# The Sphinx site in build/docs/html, warnings as errors: the pages, the gallery (its scripts run
+# here), the API reference, the tables generated from the validation report and bench/results.json.
+DOCS_EXTRA = $(PY) -c "import tomllib; print(' '.join(tomllib.load(open('pyproject.toml', 'rb'))['project']['optional-dependencies']['docs']))"
+$(VENV)/.docs-done: pyproject.toml | setup
+	$(PY) -m pip install -q $$($(DOCS_EXTRA))
+	touch $@
+
+docs: install $(VENV)/.docs-done $(VALIDATION)/report.json
+	$(PY) -m sphinx -W --keep-going -b html -d build/docs/doctrees docs build/docs/html
 
 # The C++ core and its GoogleTest suite under AddressSanitizer + UndefinedBehaviorSanitizer,
 # in its own build folder: -O1 with Eigen's assertions on (no NDEBUG), any report fatal.
@@ -52,4 +72,4 @@ bench: install
 	$(BUILD)/elastoslide_bench --out bench/results.json
 
 clean:
-	rm -rf build $(VENV) out
+	rm -rf build $(VENV) out docs/_generated docs/gallery docs/sg_execution_times.rst

@@ -15,7 +15,7 @@ class RoughPlane:
     in-plane direction of F e_Z there and n = e_Y × t,
     f = −N [μ_lat (ŭ·n) n + μ_long (ŭ·t) t], ŭ = Φ_ε(v), μ_long = ``forward`` when
     sliding head-ward (v·t > 0), ``backward`` tail-ward, switched smoothly over
-    |v·t| < ε (cpp/elastoslide/contact/anisotropic_friction.hpp).
+    ``|v·t| < ε`` (cpp/elastoslide/contact/anisotropic_friction.hpp).
 
     Parameters
     ----------
@@ -46,9 +46,9 @@ class RoughPlane:
         (f_int + M a − f_ext there, clipped at zero), taken from the last accepted step;
         it includes inertia (the default integrator damps what that feeds back).
     law : {"paper", "smooth"}
-        ``"paper"``: the paper's (3.5), Φ_ε(v) = v/ε for |v| ≤ ε, v/|v| beyond. ``"smooth"``:
-        a C¹ law with the same drag at small speeds, φ = s − s²/4 of s = |v|/ε up to
-        |v| = 2ε and Coulomb's force beyond, whose tangent is continuous.
+        ``"paper"``: the paper's (3.5), ``Φ_ε(v) = v/ε`` for ``|v| ≤ ε``, ``v/|v|`` beyond. ``"smooth"``:
+        a C¹ law with the same drag at small speeds, φ = s − s²/4 of ``s = |v|/ε`` up to
+        ``|v| = 2ε`` and Coulomb's force beyond, whose tangent is continuous.
     forward, backward, lateral : float, optional
         Body-frame coefficients ≥ 0 along the axis head-ward, tail-ward and across it
         (snakes: 1 : 1.5 : 2 roughly). Each defaults to ``mu``.
