@@ -86,7 +86,8 @@ def render_section(section: str, rows: list[dict], records: dict) -> tuple[str, 
             tests = ", ".join(dict.fromkeys(test_text(r["test"]) for r in found))
         else:
             tolerance, result = row["tolerance"], "passes"
-            tests = "`" + row["asserted_by"].split("::", 1)[1] + "`"
+            path, _, test = row["asserted_by"].partition("::")
+            tests = f"`{Path(path).name}::{test}`" if path.endswith(".py") else f"`{test}`"
         cells = [row["check"], row["reference"], tolerance, result, tests]
         lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
     return "\n".join(lines) + "\n", problems

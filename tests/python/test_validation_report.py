@@ -56,6 +56,16 @@ def source_of_test(path: Path, suite: str, name: str) -> str:
     return text[match.start():k]
 
 
+def source_of_python_test(path: Path, function: str) -> str:
+    """The source of the test function `function` in `path` (to the next top-level statement)."""
+    text = path.read_text() if path.is_file() else ""
+    match = re.search(rf"^def {re.escape(function)}\(", text, flags=re.M)
+    if match is None:
+        return ""
+    following = re.search(r"^(def |class |@)", text[match.end():], flags=re.M)
+    return text[match.start():match.end() + (following.start() if following else len(text))]
+
+
 def producing_test_exists(test: str) -> bool:
     if test.startswith("tests/cpp::"):
         suite, _, name = test.split("::", 1)[1].partition(".")
@@ -79,8 +89,11 @@ def test_every_row_has_a_producing_test(records, rows):
                 problems.append(f"{name}: failed its tolerance")
         if "asserted_by" in row:
             path, _, test = row["asserted_by"].partition("::")
-            suite, _, name = test.partition(".")
-            body = source_of_test(ROOT / path, suite, name)
+            if path.endswith(".py"):
+                body = source_of_python_test(ROOT / path, test)
+            else:
+                suite, _, name = test.partition(".")
+                body = source_of_test(ROOT / path, suite, name)
             if not body:
                 problems.append(f"{row['asserted_by']}: no such test")
             elif row["tolerance"] not in body:
