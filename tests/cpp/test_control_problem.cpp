@@ -18,6 +18,7 @@
 #include "elastoslide/control/piecewise_linear_basis.hpp"
 #include "elastoslide/error.hpp"
 #include "elastoslide/mesh/box_mesh.hpp"
+#include "validation_record.hpp"
 
 using namespace elastoslide;
 
@@ -102,13 +103,15 @@ VecX torques() {
 
 TEST(ControlGradient, SplineEndTorquesHHT) {
   const ControlProblem problem = end_torques(hht(-0.1), 0, 0.1);
-  EXPECT_LT(gradient_error(problem, torques(), VecX::Constant(10, 1e-3), 1e-5, "HHT, 10 spline torques"), 1e-5);
+  validation::below("control_gradient.spline_torques_hht",
+                    gradient_error(problem, torques(), VecX::Constant(10, 1e-3), 1e-5, "HHT, 10 spline torques"), 1e-5);
 }
 
 TEST(ControlGradient, SplineEndTorquesDefaultIntegrator) {
   const ControlProblem problem = end_torques(bossak(), 0, 0.1);
-  EXPECT_LT(gradient_error(problem, torques(), VecX::Constant(10, 1e-3), 1e-5, "Bossak, 10 spline torques"),
-            1e-5);
+  validation::below("control_gradient.spline_torques_bossak",
+                    gradient_error(problem, torques(), VecX::Constant(10, 1e-3), 1e-5, "Bossak, 10 spline torques"),
+                    1e-5);
 }
 
 TEST(ControlGradient, MeanSpeedAndFrictionDissipation) {
@@ -224,7 +227,8 @@ TEST(ControlGradient, MuscleWaveOnASoftNeoHookeanBody) {
                                0.1, tight(bossak(), 0));
   VecX theta(4);
   theta << 2e-3, 0.2, 0.1, 0.3;  // A [N·m], T [s], λ [m], φ [rad]
-  EXPECT_LT(gradient_error(problem, theta, theta.cwiseAbs(), 1e-5, "muscle wave, Neo-Hookean"), 1e-5);
+  validation::below("control_gradient.muscle_wave",
+                    gradient_error(problem, theta, theta.cwiseAbs(), 1e-5, "muscle wave, Neo-Hookean"), 1e-5);
 }
 
 TEST(ControlProblem, BadInputNamesTheProblem) {
