@@ -41,7 +41,7 @@ $(VALIDATION)/report.json:
 # here), the API reference, the tables generated from the validation report and bench/results.json.
 DOCS_EXTRA = $(PY) -c "import tomllib; print(' '.join(tomllib.load(open('pyproject.toml', 'rb'))['project']['optional-dependencies']['docs']))"
 $(VENV)/.docs-done: pyproject.toml | setup
-	$(PY) -m pip install -q $$($(DOCS_EXTRA))
+	$(DOCS_EXTRA) | xargs $(PY) -m pip install -q
 	touch $@
 
 docs: install $(VENV)/.docs-done $(VALIDATION)/report.json
