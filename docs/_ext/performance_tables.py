@@ -158,6 +158,10 @@ def control(r: dict) -> str:
     return table(["parameters", "steps", "forward run [s]", "value and gradient [s]", "ratio"], rows)
 
 
+# table -> the report's section it reads
+SECTIONS = {"machine": "machine", "kernel": "kernel", "assembly": "assembly", "cholmod": "cholmod", "runs": "B1",
+            "time_split": "B1", "dt_check": "B1_dt_check", "scaling": "scaling", "workloads": "workloads",
+            "control": "control"}
 TABLES = {"machine": machine, "kernel": kernel, "assembly": assembly, "cholmod": cholmod, "runs": runs,
           "time_split": time_split, "dt_check": dt_check, "scaling": scaling, "workloads": workloads,
           "control": control}

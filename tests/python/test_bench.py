@@ -190,7 +190,8 @@ def test_the_performance_page_renders_every_section(report):
 
     tables = performance_tables.render_all(report)
     for name, text in tables.items():
-        assert "has no" not in text, (name, text)
+        if performance_tables.SECTIONS[name] in report:  # --quick leaves out B1_dt_check
+            assert "has no" not in text, (name, text)
     assert performance_tables.n(report["B1"]["wall_seconds"]) in tables["runs"]
     for case in report["workloads"]["cases"]:
         assert f"| {case['name']} |" in tables["workloads"]
