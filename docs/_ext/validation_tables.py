@@ -80,8 +80,8 @@ def render_section(section: str, rows: list[dict], records: dict) -> tuple[str, 
                 elif not record["passed"]:
                     problems.append(f"validation row {name!r}: the report says it failed its tolerance")
             found = [r for r in found if r is not None]
-            tolerances = list(dict.fromkeys(tolerance_text(r) for r in found))
-            tolerance = "; ".join(tolerances)
+            tolerances = [tolerance_text(r) for r in found]  # one per result, or one for all
+            tolerance = "; ".join(tolerances if len(set(tolerances)) > 1 else tolerances[:1])
             result = "; ".join(result_text(r) for r in found)
             tests = ", ".join(dict.fromkeys(test_text(r["test"]) for r in found))
         else:
