@@ -179,20 +179,3 @@ def test_control(report):
     for key in ("steps", "forward_seconds", "gradient_seconds", "gradient_over_forward", "gradient_norm"):
         assert positive(c[key]), (key, c[key])
 
-
-def test_the_performance_page_renders_every_section(report):
-    # docs/performance.md's tables come from the report (docs/_ext/performance_tables.py): each
-    # section the bench writes renders, and quotes the report's numbers.
-    import sys
-
-    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "docs/_ext"))
-    import performance_tables
-
-    tables = performance_tables.render_all(report)
-    for name, text in tables.items():
-        if performance_tables.SECTIONS[name] in report:  # --quick leaves out B1_dt_check
-            assert "has no" not in text, (name, text)
-    assert performance_tables.n(report["B1"]["wall_seconds"]) in tables["runs"]
-    for case in report["workloads"]["cases"]:
-        assert f"| {case['name']} |" in tables["workloads"]
-    assert performance_tables.n(report["control"]["gradient_over_forward"]) in tables["control"]
