@@ -550,6 +550,26 @@ TEST(BodyFrameFriction, NewtonConvergesQuadratically) {
   EXPECT_GE(std::log(r[last] / r[last - 1]) / std::log(r[last - 1] / r[last - 2]), 1.8);
 }
 
+namespace {
+
+// A muscle wave from head to tail (2e-3 N m, period 0.1 s, ramped in over 0.05 s) under gravity.
+DynamicLoads soft_wave(const HexMesh& mesh) {
+  DynamicLoads loads;
+  loads.gravity = g;
+  const Program ramp = std::make_shared<PiecewiseLinear>(std::vector<Scalar>{0, 0.05}, std::vector<Scalar>{0, 1});
+  loads.active_moments.emplace_back(mesh, std::make_shared<TravellingWave>(2e-3, 0.1, -0.1, 0.0, ramp));
+  return loads;
+}
+
+// The snake floor on bilateral contact; on unilateral contact a tenth of it (the sidewinding
+// preset's coefficients, below the tipping threshold).
+RoughPlane gait_floor(ContactKind contact) {
+  const FrictionCoefficients mu = contact == ContactKind::bilateral ? snake : FrictionCoefficients{0.1, 0.15, 0.2};
+  return RoughPlane(mu, 1e-4, NormalPressure::weight, FrictionLaw::paper, AnisotropicForm::direction, contact);
+}
+
+}  // namespace
+
 TEST(SymmetricContactMatrix, TakesTheConsistentTangentsSteps) {
   // A soft muscle-wave gait on the snake floor, bilateral (body-frame friction), and on
   // unilateral contact with the coefficients a tenth of it (the sidewinding preset's, below
@@ -557,12 +577,8 @@ TEST(SymmetricContactMatrix, TakesTheConsistentTangentsSteps) {
   // factored by Cholesky) converges to the steps the consistent, non-symmetric tangent (LU)
   // takes on the same fixed steps: end displacements within 1e-7 of the largest one, Newton
   // tolerance 1e-10.
-  const Scalar l = 0.1;
-  const HexMesh mesh = make_beam_mesh(l, 0.005, 0.005, 10, 2, 2);
-  DynamicLoads loads;
-  loads.gravity = g;
-  const Program ramp = std::make_shared<PiecewiseLinear>(std::vector<Scalar>{0, 0.05}, std::vector<Scalar>{0, 1});
-  loads.active_moments.emplace_back(mesh, std::make_shared<TravellingWave>(2e-3, 0.1, -0.1, 0.0, ramp));
+  const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 10, 2, 2);
+  const DynamicLoads loads = soft_wave(mesh);
   for (ContactKind contact : {ContactKind::bilateral, ContactKind::unilateral}) {
     NodeArray end[2];
     for (bool symmetric : {true, false}) {
@@ -572,10 +588,7 @@ TEST(SymmetricContactMatrix, TakesTheConsistentTangentsSteps) {
       options.newton.residual_tolerance = 1e-10;
       options.symmetric_contact = symmetric;
       Simulation sim(mesh, NeoHookean(ElasticConstants(1.7e6, 0.48, 1.7e3)), ElementTechnology::stabilized,
-                     FloorSpec{RoughPlane(contact == ContactKind::bilateral ? snake : FrictionCoefficients{0.1, 0.15, 0.2},
-                                          1e-4, NormalPressure::weight, FrictionLaw::paper, AnisotropicForm::direction,
-                                          contact)},
-                     loads, options);
+                     FloorSpec{gait_floor(contact)}, loads, options);
       sim.initialize(nullptr, nullptr);
       sim.advance(0.05);
       end[symmetric] = sim.snapshot().displacement;
@@ -595,10 +608,7 @@ TEST(EnergyBalance, BodyFrameAndUnilateralFloorsBalanceToSecondOrder) {
   // 4×; measured 2.1e-5 -> 5.3e-6 bilateral, 2.3e-4 -> 6.7e-5 unilateral). The unilateral
   // friction's lagged normal force keeps the account: its work is that of the forces applied.
   const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 10, 2, 2);
-  DynamicLoads loads;
-  loads.gravity = g;
-  const Program ramp = std::make_shared<PiecewiseLinear>(std::vector<Scalar>{0, 0.05}, std::vector<Scalar>{0, 1});
-  loads.active_moments.emplace_back(mesh, std::make_shared<TravellingWave>(2e-3, 0.1, -0.1, 0.0, ramp));
+  const DynamicLoads loads = soft_wave(mesh);
   for (ContactKind contact : {ContactKind::bilateral, ContactKind::unilateral}) {
     Scalar remainder[2];
     for (int k = 0; k < 2; ++k) {
@@ -608,10 +618,7 @@ TEST(EnergyBalance, BodyFrameAndUnilateralFloorsBalanceToSecondOrder) {
       options.steps.dt_max = 5e-4 / (1 << k);
       options.newton.residual_tolerance = 1e-10;
       Simulation sim(mesh, NeoHookean(ElasticConstants(1.7e6, 0.48, 1.7e3)), ElementTechnology::stabilized,
-                     FloorSpec{RoughPlane(contact == ContactKind::bilateral ? snake : FrictionCoefficients{0.1, 0.15, 0.2},
-                                          1e-4, NormalPressure::weight, FrictionLaw::paper, AnisotropicForm::direction,
-                                          contact)},
-                     loads, options);
+                     FloorSpec{gait_floor(contact)}, loads, options);
       sim.initialize(nullptr, nullptr);
       sim.advance(0.1);
       const Energies& e = sim.snapshot().energy;
