@@ -7,7 +7,12 @@ BUILD := build/python
 DEBS := libeigen3-dev libsuitesparse-dev libopenblas-dev libgtest-dev
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup install test sanitize demo bench clean
+# `pip install .` builds the core and the module only; the GoogleTest suite and the bench
+# are built by the targets that run them, in the same build folder.
+DEV_BUILD := --config-settings=cmake.define.ELASTOSLIDE_TESTS=ON --config-settings=cmake.define.ELASTOSLIDE_BENCH=ON
+DIST := build/dist
+
+.PHONY: setup install develop test test-wheel wheel sanitize demo bench clean
 
 setup: $(VENV)/.setup-done
 
@@ -23,7 +28,11 @@ $(VENV)/.setup-done: pyproject.toml Makefile
 install: setup
 	$(PY) -m pip install -q --no-build-isolation ".[test]"
 
-test: install
+# The package with the GoogleTest suite and the bench built beside it (build/python).
+develop: setup
+	$(PY) -m pip install -q --no-build-isolation $(DEV_BUILD) ".[test]"
+
+test: develop
 	OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 $(VENV)/bin/ctest --test-dir $(BUILD) --output-on-failure -j2
 	$(PY) -m pytest -q
 
@@ -38,7 +47,7 @@ sanitize: setup
 	$(VENV)/bin/cmake -S . -B $(SANITIZE_BUILD) -G Ninja -DCMAKE_MAKE_PROGRAM=$(CURDIR)/$(VENV)/bin/ninja \
 	  -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-	  -DELASTOSLIDE_PYTHON=OFF -DELASTOSLIDE_BENCH=OFF
+	  -DELASTOSLIDE_PYTHON=OFF -DELASTOSLIDE_TESTS=ON
 	$(VENV)/bin/cmake --build $(SANITIZE_BUILD)
 	ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1 \
 	UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
@@ -48,8 +57,27 @@ sanitize: setup
 demo: install
 	$(VENV)/bin/elastoslide reproduce --out out
 
-bench: install
+bench: develop
 	$(BUILD)/elastoslide_bench --out bench/results.json
+
+# A wheel that carries its libraries: built in its own folder (build/wheel) without the
+# test suite, as a user's `pip install .` would be (GoogleTest hidden from CMake: the
+# build must not need it), then repaired by auditwheel, which copies SuiteSparse,
+# OpenBLAS/LAPACK and libgomp into elastoslide.libs/ and tags it manylinux for this glibc;
+# plus the sdist. Both land in build/dist.
+wheel: setup
+	$(PY) -m pip install -q auditwheel patchelf build
+	rm -rf $(DIST)
+	$(PY) -m pip wheel -q --no-build-isolation --no-deps -w $(DIST)/raw \
+	  --config-settings=build-dir=build/wheel \
+	  --config-settings=cmake.define.CMAKE_DISABLE_FIND_PACKAGE_GTest=ON .
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/auditwheel repair -w $(DIST) $(DIST)/raw/elastoslide-*.whl
+	$(PY) -m build --sdist --no-isolation --outdir $(DIST) .
+
+# The repaired wheel in a fresh virtual environment: tests/packaging (ldd, a run, the smoke tests).
+test-wheel: wheel
+	$(PY) -m pip install -q pytest
+	ELASTOSLIDE_WHEEL_DIR=$(DIST) $(PY) -m pytest -q tests/packaging
 
 clean:
 	rm -rf build $(VENV) out

@@ -26,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "elastoslide/build_info.hpp"
 #include "elastoslide/control/bspline_basis.hpp"
 #include "elastoslide/control/control_problem.hpp"
 #include "elastoslide/element/hex8_kernel.hpp"
@@ -325,6 +326,7 @@ void kernel_section(Json& json, bool quick) {
   const double gemm = dense_gemm_gflops();
   json.begin_object("kernel");
   json.field("threads", 1).field("min_seconds_per_trial", min_seconds).field("trials", trials);
+  json.field("kernel_isa", std::string(active_hex8_kernels().isa));  // kernel_isa.hpp: the variant that ran
   json.field("statistic", "fastest of the trials, after an untimed warm-up");
   json.field("flops_per_point", std::vector<double>{point_flops_common + point_flops_svk,
                                                      point_flops_common + point_flops_neo_hookean});
@@ -997,7 +999,12 @@ void machine_section(Json& json, const MachineLoad& start, double wall_seconds) 
   json.field("compiler", std::string(__VERSION__));
   json.field("eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
                           std::to_string(EIGEN_MINOR_VERSION));
-  json.field("simd", std::string(Eigen::SimdInstructionSetsInUse()));
+  json.field("simd", std::string(Eigen::SimdInstructionSetsInUse()));  // the core's baseline; the kernels: below
+  const BuildInfo build = build_info();
+  std::string kernel_isas;
+  for (const std::string& isa : build.kernel_isas) kernel_isas += (kernel_isas.empty() ? "" : ", ") + isa;
+  json.field("isa_baseline", build.isa_baseline).field("kernel_isas", kernel_isas);
+  json.field("kernel_isa", std::string(active_hex8_kernels().isa));
   json.field("omp_num_threads_env", omp_env ? omp_env : "");
   for (const char* name : {"OMP_WAIT_POLICY", "OPENBLAS_THREAD_TIMEOUT"}) {
     const char* value = std::getenv(name);

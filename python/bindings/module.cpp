@@ -7,6 +7,7 @@
 namespace py = pybind11;
 
 namespace elastoslide::bindings {
+void define_build_info(py::module_& m);
 void define_mesh(py::module_& m);
 void define_material(py::module_& m);
 void define_loads(py::module_& m);
@@ -35,6 +36,7 @@ PYBIND11_MODULE(_core, m) {
       PyErr_SetObject(solver_error.ptr(), err.ptr());
     }
   });
+  elastoslide::bindings::define_build_info(m);
   elastoslide::bindings::define_mesh(m);
   elastoslide::bindings::define_material(m);
   elastoslide::bindings::define_loads(m);
