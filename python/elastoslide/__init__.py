@@ -17,7 +17,7 @@ os.environ.setdefault("OMP_WAIT_POLICY", "passive")
 os.environ.setdefault("OPENBLAS_THREAD_TIMEOUT", "20")  # 2^20 cycles, ~0.4 ms
 
 from . import programs
-from ._core import NeoHookean, SolverError, StVenantKirchhoff
+from ._core import NeoHookean, SolverError, StVenantKirchhoff, __version__, build_info
 from .floor import RoughPlane
 from .loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
 from .mesh import Beam, HexMesh
@@ -29,8 +29,6 @@ from .study import Parameter, Study
 from .study_file import load_study
 from .control import Problem as ControlProblem
 from .optimizers import optimize
-
-__version__ = "0.1.0"
 
 __all__ = [
     "ActiveMoment",
@@ -50,6 +48,7 @@ __all__ = [
     "StVenantKirchhoff",
     "StaticResult",
     "Study",
+    "build_info",
     "load_study",
     "optimize",
     "programs",

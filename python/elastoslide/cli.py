@@ -17,7 +17,7 @@ import sys
 import time
 from pathlib import Path
 
-from ._core import SolverError
+from ._core import SolverError, __version__, build_info
 from .config import ConfigError, load_config
 from .optimizers import METHODS
 from .results import Results
@@ -29,8 +29,16 @@ PRESETS = Path(__file__).parent / "presets"
 REPRODUCE = ("paper_program_I", "paper_program_II", "paper_program_II_bending")
 
 
+def version_line() -> str:
+    """``elastoslide --version``: the version and the core's build."""
+    b = build_info()
+    return (f"elastoslide {__version__} (core: {b['compiler']}, {b['build_type']}, {b['isa_baseline']}; "
+            f"hex8 kernels for {', '.join(b['kernel_isas'])}, running {b['kernel_isa']})")
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="elastoslide", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--version", action="version", version=version_line())
     commands = parser.add_subparsers(dest="command", required=True)
     run = commands.add_parser("run", help="run a TOML configuration")
     run.add_argument("config", type=Path, help="configuration file (see examples/*.toml)")

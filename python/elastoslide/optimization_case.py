@@ -24,6 +24,7 @@ import numpy as np
 from .control import Problem
 from .control_terms import FEASIBILITY_TOLERANCE
 from .optimizers import optimize
+from .provenance import provenance
 
 
 def optimize_case(problem_path, out, method: str | None = None, max_evaluations: int | None = None,
@@ -50,6 +51,7 @@ def optimize_case(problem_path, out, method: str | None = None, max_evaluations:
         "best": {"value": result.value, "evaluation": int(result.evaluation),
                  "terms": {k: float(v) for k, v in result.terms.items()},
                  "theta": dict(zip(problem.names, map(float, result.theta)))},
+        "elastoslide": provenance(),
     }
     if problem.constraints:
         summary["best"]["feasible"] = bool(result.feasible)

@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import errno
+import json
 import shutil
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+from .provenance import provenance
 
 ENERGY_KEYS = ("kinetic", "strain", "external_work", "active_work", "friction_dissipation", "numerical")
 LAYOUT_VERSION = 4  # 3: attributes state and message, group specification/, rotation, step records; 4: contact
@@ -71,6 +74,9 @@ class ResultsWriter:
         f.attrs["state"] = "running"
         f.attrs["message"] = ""
         f.attrs["interrupted"] = True  # until close() says otherwise
+        made_by = provenance()
+        f.attrs["elastoslide_version"] = made_by["version"]
+        f.attrs["build"] = json.dumps(made_by["build"])
         spec = f.create_group("specification")
         for name, text in (specification or {}).items():
             spec.attrs[name] = text
@@ -267,7 +273,8 @@ class Results:
         ``contact_nodes (C,)``, ``mesh/nodes (N, 3)``, ``mesh/elements (E, 8)``, group
         ``specification/`` (its attributes: the run's specification, see
         :mod:`elastoslide.specification`; empty here); attributes ``layout_version`` (4),
-        ``state``, ``message`` and ``interrupted``. Files written by a run also hold
+        ``state``, ``message``, ``interrupted``, ``elastoslide_version`` and ``build`` (the
+        core's build as JSON, :func:`elastoslide.build_info`). Files written by a run also hold
         ``checkpoint/`` (the state at the last output), from which :meth:`Simulation.run`
         can resume."""
         reference = self.positions[0] - self.displacements[0] if len(self.time) else np.zeros((0, 3))

@@ -8,6 +8,8 @@ from numbers import Real
 
 import numpy as np
 
+from .provenance import provenance
+
 # The dotted names of the summary's scalars (:func:`scalars`), checked against a run in
 # tests/python/test_study.py; a study's outputs are validated against them before it runs.
 SCALARS = (
@@ -37,7 +39,8 @@ def run_summary(config, results, wall: float) -> dict:
         ``title``, ``t_end``, ``state`` (``complete``, ``interrupted`` or ``failed``), ``interrupted``, ``wall_seconds``, ``steps``,
         ``newton_iterations``, ``com_displacement_m`` (``x``, ``z``: end minus start [m]),
         ``max_com_excursion_m`` (largest in-plane distance from the start [m]),
-        ``energy_J`` (each term at the end [J]) and ``timings`` (the core's).
+        ``energy_J`` (each term at the end [J]), ``timings`` (the core's) and ``elastoslide``
+        (the version and the core's build, :func:`elastoslide.provenance.provenance`).
     """
     moved = results.com[-1] - results.com[0]
     return {
@@ -52,6 +55,7 @@ def run_summary(config, results, wall: float) -> dict:
         "max_com_excursion_m": float(np.max(np.linalg.norm((results.com - results.com[0])[:, [0, 2]], axis=1))),
         "energy_J": {key: float(values[-1]) for key, values in results.energy.items()},
         "timings": results.timings,
+        "elastoslide": provenance(),
     }
 
 

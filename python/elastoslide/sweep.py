@@ -25,6 +25,7 @@ from pathlib import Path
 import pandas as pd
 
 from .distributed import DEFAULT_RETRIES, dask_client, map_tasks
+from .provenance import provenance
 from .study import Study, StudyError
 from .study_file import parse_study
 from .study_plots import save_study_figures
@@ -179,4 +180,5 @@ def totals(study: Study, table: pd.DataFrame, ran: list, points: int, wall: floa
         "run_wall_seconds": run_wall,
         "run_cpu_seconds": sum(row["cpu_seconds"] for row in ran if row["status"] != "lost"),
         "speedup_over_serial": run_wall / wall if ran else None,
+        "elastoslide": provenance(),
     }

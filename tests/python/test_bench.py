@@ -64,6 +64,18 @@ def test_kernel(report):
         assert math.isfinite(c["checksum"])
 
 
+def test_the_report_names_the_kernels_that_ran(report):
+    info = es.build_info()
+    assert report["machine"]["isa_baseline"] == info["isa_baseline"]
+    assert report["machine"]["kernel_isas"] == ", ".join(info["kernel_isas"])
+    assert report["kernel"]["kernel_isa"] == report["machine"]["kernel_isa"] == info["kernel_isa"]
+    env = dict(os.environ, ELASTOSLIDE_ISA="baseline")
+    forced = subprocess.run([str(BENCH), "--quick", "--only", "kernel"], capture_output=True, text=True, timeout=600,
+                            env=env)
+    assert forced.returncode == 0, forced.stderr
+    assert json.loads(forced.stdout)["kernel"]["kernel_isa"] == info["kernel_isas"][0]
+
+
 def test_assembly_and_cholmod(report):
     assembly, cholmod = report["assembly"]["cases"], report["cholmod"]["cases"]
     assert [a["mesh"] for a in assembly] == ["10x1x1", "20x2x2"]

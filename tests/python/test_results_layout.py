@@ -40,7 +40,10 @@ def test_hdf5_layout_as_written(tmp_path):
         assert all(f[f"energy/{key}"].shape == (t,) for key in f["energy"])
         assert set(f["steps"]) == {"time", "dt", "newton_iterations", "factorizations", "error", "rejections"} and set(f["mesh"]) == {"nodes", "elements"}
         assert f["contact_state"].dtype == np.int8
-        assert dict(f.attrs) == {"layout_version": 4, "state": "complete", "message": "", "interrupted": False}
+        attrs = dict(f.attrs)
+        assert json.loads(attrs.pop("build")) == es.build_info()
+        assert attrs == {"layout_version": 4, "state": "complete", "message": "", "interrupted": False,
+                         "elastoslide_version": es.__version__}
         spec = f["specification"].attrs
         assert set(spec) == {"model", "material", "loads", "floor", "integrator"}
         assert json.loads(spec["material"]) == {"law": "StVenantKirchhoff", "young": 1.7e8, "poisson": 0.48,
