@@ -145,8 +145,16 @@ def workloads(r: dict) -> str:
     rows = [[c["name"], c.get("mesh"), n(c["t_end"]), n(c["wall_seconds"]), f"{n(c['steps'])} ({n(c['rejections'])})",
              n(c["newton_iterations"]), n(c["factorizations"]), percent(c.get("com_error")),
              percent(c.get("rotation_error")), n(c.get("within_1_percent"))] for c in w["cases"]]
-    return table(["workload", "mesh", "simulated [s]", "wall [s]", "steps (rejected)", "Newton iterations",
-                  "factorizations", "CoM error", "rotation error", "within 1 %"], rows)
+    out = table(["workload", "mesh", "simulated [s]", "wall [s]", "steps (rejected)", "Newton iterations",
+                 "factorizations", "CoM error", "rotation error", "within 1 %"], rows)
+    failed = [f"{c['name']}: {c['failure']}" for c in w["cases"] if c.get("failure")]
+    if failed:
+        out += "\n\nNot completed: " + "; ".join(failed) + "."
+    m = w.get("machine")  # a workloads run of its own (`--only workloads`): its machine and load
+    if m:
+        out += (f"\n\nMeasured {m['date']} on {m['cpu']} ({m['nproc']} cores) with "
+                f"{m['other_processes_cores']:.2f} cores busy with other processes.")
+    return out
 
 
 def control(r: dict) -> str:
