@@ -3,6 +3,7 @@
 /// Typed exceptions. Bindings map InputError to Python's ValueError and
 /// SolverError to elastoslide.SolverError.
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,6 +33,14 @@ private:
 /// Throws InputError(message) unless `condition` holds.
 inline void require(bool condition, const std::string& message) {
   if (!condition) throw InputError(message);
+}
+
+/// A number for a message, to 6 significant digits.
+inline std::string six_digits(double x) {
+  std::ostringstream out;
+  out.precision(6);
+  out << x;
+  return out.str();
 }
 
 }  // namespace elastoslide

@@ -263,12 +263,12 @@ void define_simulation(py::module_& m) {
                  std::vector<Scalar>{p.step_size, p.load_time, p.tangent_scale, p.velocity_scale, p.mass_scale};
              d["factored_u"] = p.u;
              d["factored_v"] = p.v;
-             d["factored_reaction_normal"] = p.reaction_normal;
+             d["factored_reaction_normal"] = p.contact.normal;
              std::vector<Scalar> drag;  // the friction iterates' drags, (X, Z) per contact point
-             for (const Vec2& l : p.drag) drag.insert(drag.end(), {l[0], l[1]});
+             for (const Vec2& l : p.contact.drag) drag.insert(drag.end(), {l[0], l[1]});
              d["factored_drag"] = drag;
              std::vector<Scalar> field;  // the friction field's samples, (forward, backward, lateral) per contact point
-             for (const FrictionCoefficients& c : p.field_coefficients)
+             for (const FrictionCoefficients& c : p.contact.field_coefficients)
                field.insert(field.end(), {c.forward, c.backward, c.lateral});
              d["factored_friction_field"] = field;
              const StepStart& q = st.previous;  // empty before the first step
@@ -313,17 +313,17 @@ void define_simulation(py::module_& m) {
               p.mass_scale = f[4];
               p.u = d["factored_u"].cast<VecX>();
               p.v = d["factored_v"].cast<VecX>();
-              p.reaction_normal = d["factored_reaction_normal"].cast<std::vector<Scalar>>();
+              p.contact.normal = d["factored_reaction_normal"].cast<std::vector<Scalar>>();
               if (d.contains("factored_drag")) {
                 const auto drag = d["factored_drag"].cast<std::vector<Scalar>>();
                 if (drag.size() % 2) throw InputError("the checkpoint's friction iterates are malformed");
-                for (std::size_t k = 0; k < drag.size(); k += 2) p.drag.emplace_back(drag[k], drag[k + 1]);
+                for (std::size_t k = 0; k < drag.size(); k += 2) p.contact.drag.emplace_back(drag[k], drag[k + 1]);
               }
               if (d.contains("factored_friction_field")) {
                 const auto field = d["factored_friction_field"].cast<std::vector<Scalar>>();
                 if (field.size() % 3) throw InputError("the checkpoint's friction field samples are malformed");
                 for (std::size_t k = 0; k < field.size(); k += 3)
-                  p.field_coefficients.push_back({field[k], field[k + 1], field[k + 2]});
+                  p.contact.field_coefficients.push_back({field[k], field[k + 1], field[k + 2]});
               }
             }
             if (d.contains("previous_u")) {  // older checkpoints: no step start

@@ -2,15 +2,16 @@
 /// @file simulation.hpp
 /// Implicit dynamics of the body on the rough plane: the semi-discrete equation (2.7)
 ///   M a + f_int(u) = f_ext(u, t) + f_C(v),
-/// f_C the regularized Coulomb friction of the contact zone (bilateral contact,
-/// u_Y = 0 there), integrated by the schemes of integrator.hpp with adaptive steps.
+/// f_C the contact's forces (contact.hpp: the floor's regularized Coulomb friction, with
+/// u_Y = 0 on the contact face or the normal forces of unilateral contact;
+/// floor_contact.hpp), integrated by the schemes of integrator.hpp with adaptive steps.
 /// The run starts at rest in static equilibrium under the body's weight (when it lies
 /// on a floor under gravity), or from a given displacement and velocity.
 ///
-/// The simulation owns the state (t, u, v, a), the step control, the energy account
-/// and the per-step records; it never prints. advance() moves to a requested time
-/// exactly; advance_over() and snapshot_at() serve output times inside a step, and
-/// advance_to_output() chooses between the two for a series of outputs.
+/// The simulation owns the state (t, u, v, a), the step control, the energy account and
+/// the per-step records, and orchestrates the contact; it never prints. advance() moves
+/// to a requested time exactly; advance_over() and snapshot_at() serve output times
+/// inside a step, and advance_to_output() chooses between the two for a series of outputs.
 
 #include <array>
 #include <functional>
@@ -19,9 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "elastoslide/contact/contact_state_changes.hpp"
-#include "elastoslide/contact/friction_iterate.hpp"
-#include "elastoslide/contact/rough_plane.hpp"
+#include "elastoslide/contact/floor_contact.hpp"
 #include "elastoslide/loads/time_program.hpp"
 #include "elastoslide/model/model.hpp"
 #include "elastoslide/model/plane_rotation.hpp"
@@ -32,12 +31,6 @@
 #include "elastoslide/time/step_controller.hpp"
 
 namespace elastoslide {
-
-/// The floor: its parameters and the body's face set lying on it.
-struct FloorSpec {
-  RoughPlane plane;
-  std::string face_set = "bottom";
-};
 
 /// Loads of a run: couples and nodal loads with their time programs, internal active
 /// moments (with their fields), gravity g, and DOFs held fixed (clamps) besides the
@@ -93,11 +86,9 @@ struct Energies {
   Scalar kinetic = 0, strain = 0, external_work = 0, friction_dissipation = 0, numerical = 0, active_work = 0;
 };
 
-/// Row-major C×2 array: per contact point, the (X, Z) components.
-using PlaneArray = Eigen::Matrix<Scalar, Eigen::Dynamic, 2, Eigen::RowMajor>;
-
-/// The state at one instant, with the quantities derived from it.
-struct Snapshot {
+/// The state at one instant, with the quantities derived from it (the contact points'
+/// outputs those of ContactSnapshot).
+struct Snapshot : ContactSnapshot {
   Scalar time = 0;
   NodeArray displacement, velocity;  ///< N×3 [m], [m/s]
   Vec3 com, com_velocity;            ///< centre of mass [m], its velocity [m/s]
@@ -105,12 +96,6 @@ struct Snapshot {
   /// The body's rotation about +Y since t = 0 (plane_rotation.hpp's fit, accumulated step
   /// by step, so it counts whole turns) [rad]; 0 for a clamped body.
   Scalar rotation = 0;
-  PlaneArray sliding_velocity;       ///< (v_X, v_Z) at each contact point [m/s]
-  PlaneArray friction_traction;      ///< friction force / lumped area at each contact point [Pa]
-  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> normal_force;  ///< N_a at each contact point [N]
-  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> normal_pressure;  ///< N_a / A_a [Pa]
-  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> gap;  ///< Y + u_Y at each contact point (0 under bilateral contact) [m]
-  Eigen::Matrix<int, Eigen::Dynamic, 1> contact_state;  ///< ContactState (0 open, 1 stick, 2 slip) per point
   Energies energy;
 };
 
@@ -122,9 +107,7 @@ struct TangentPoint {
   Scalar load_time = 0;  ///< the loads' time [s]
   Scalar tangent_scale = 1, velocity_scale = 0, mass_scale = 0;  ///< s (K + c C) + m M
   VecX u, v;             ///< free DOFs
-  std::vector<Scalar> reaction_normal;  ///< the friction's N_a then: "reaction" mode's or unilateral contact's (else unused)
-  std::vector<Vec2> drag;  ///< the friction iterates' drags λ_a then [N] (empty: none)
-  std::vector<FrictionCoefficients> field_coefficients;  ///< the friction field's samples then (empty: no field)
+  ContactTangentPoint contact;  ///< what the contact terms depended on then
 };
 
 /// The solved state the last step started from, kept for output within the step
@@ -216,7 +199,7 @@ public:
   const RunTimings& timings() const { return timings_; }
   const Model& model() const { return *model_; }
   /// Contact points (null without a floor).
-  const ContactZone* contact() const { return contact_ ? &*contact_ : nullptr; }
+  const ContactZone* contact() const { return contact_ ? &contact_->zone() : nullptr; }
 
   /// The state to continue from (see restore()).
   SimulationState state() const;
@@ -240,7 +223,7 @@ public:
   /// schemes and for the lagging "reaction" normal force.
   void step_jacobian(SparseMatrix& jacobian, std::vector<Mat2>& damping);
   /// Free equations of each contact point's (X, Z) components (−1: held), contact()'s order.
-  const std::vector<std::array<Index, 2>>& contact_equations() const { return contact_equations_; }
+  const std::vector<std::array<Index, 2>>& contact_equations() const;
   /// The consistent mass on the free DOFs (the pattern of model().assembler()).
   const SparseMatrix& mass() const { return mass_; }
   const SimulationOptions& options() const { return options_; }
@@ -277,60 +260,19 @@ private:
   /// tangent += scale · M (same pattern).
   void add_mass(SparseMatrix& tangent, Scalar scale) const;
   void factor_mass_and_set_acceleration();
-  void update_reaction_normal(const VecX& u, const VecX& a, const LoadState& loads);
-  Vec2 contact_velocity(const VecX& v, std::size_t c) const;
   /// The first kink of any load's time program after t (TimeProgram::next_kink) [s].
   Scalar next_load_kink(Scalar t) const;
-  /// Newton's friction iterates for a step from the friction forces f_C (the mass part
-  /// of the step matrix is mass_scale · M): on with friction_iterates and the paper law.
-  void start_friction_iterates(const VecX& friction, Scalar mass_scale);
-  /// Samples the plane's friction field (if any) at the contact points' places for the
-  /// free displacement u at time t into field_coefficients_; InputError naming the point,
-  /// its place and t for a bad value, the samples then left as they were.
-  void sample_friction_field(const VecX& u, const LoadState& loads, Scalar t);
-  /// Contact point c's coefficients at its place (X, Z): the field's sample, else the plane's.
-  const FrictionCoefficients& point_coefficients(std::size_t c, const Vec2& place) const {
-    return plane_->field ? field_coefficients_[c] : plane_->coefficients_at(place[0], place[1]);
-  }
-  /// Sets `friction` to the law's friction at the velocities v (the normal forces of the
-  /// last evaluation, the places and axes of u_full_) and moves the forces G by its change.
-  void law_friction(const VecX& v, VecX& friction, VecX& forces);
-  /// Contact point c's place (X, Z) on the plane for the full displacement u [m].
-  Vec2 contact_position(const NodeArray& u, std::size_t c) const;
-  /// F e_Z's (X, Z) components at contact point c for the full displacement u.
-  Vec2 contact_axis(const NodeArray& u, std::size_t c) const;
-  /// Unilateral contact: the penalty's equations, slots and stiffnesses (penalty_contact.hpp).
-  void set_up_unilateral_contact(const std::string& face_set);
-  /// N of contact point c at the full displacement u, unilateral contact [N].
-  Scalar unilateral_normal(const NodeArray& u, std::size_t c) const;
-  /// Unilateral contact: the N_a of the state at the free displacement u, the friction's
-  /// normal forces for the step from it.
-  void set_accepted_normals(const VecX& u, const LoadState& loads);
-  /// Unilateral contact: the friction's normal forces to those of Newton's last evaluation
-  /// (a step's solution), if they moved by more than 1e-3 of the mean weight share; true
-  /// if so (the step is then solved again).
-  bool update_friction_normals();
 
   std::unique_ptr<Model> model_;
   /// The body's rotation about Y, by which a reused factor is turned with a spinning body
   /// (empty for a clamped body, which cannot spin).
   PlaneRotation rotation_;
-  std::optional<RoughPlane> plane_;
-  std::optional<ContactZone> contact_;
+  std::unique_ptr<Contact> contact_;        // null without a floor
+  const FloorContact* floor_ = nullptr;     // contact_ as the floor (its static preload)
   DynamicLoads loads_;
   SimulationOptions options_;
   SparseMatrix mass_, tangent_;
   std::unique_ptr<LinearSolver> solver_;
-  std::vector<std::array<Index, 2>> contact_equations_;  // free equations of (X, Z) per contact point
-  std::vector<std::array<Index, 4>> contact_slots_;      // tangent slots of the 2×2 blocks
-  std::vector<std::vector<std::array<Index, 4>>> axis_slots_;  // per point, per axis-stencil node: its 2×2 slots
-  std::vector<Scalar> weight_normal_;                    // N_a in "weight" mode
-  std::vector<Scalar> reaction_normal_;                  // N_a in "reaction" mode, from the last accepted state
-  // Unilateral contact (empty otherwise): per point the Y equation, its diagonal slot, the
-  // penalty k A_a [N/m]; N_a at the last evaluation; N_a at the accepted state; the lagged
-  // N_a friction takes (the accepted state's, then a step's last solution's).
-  std::vector<Index> normal_equations_, normal_slots_;
-  std::vector<Scalar> normal_stiffness_, unilateral_normal_, accepted_normal_, friction_normal_;
 
   StepController controller_;
   Scalar size_ = 0;  // the body's largest extent [m]: the error tolerance's length
@@ -360,22 +302,7 @@ private:
   NodeArray f_active_step_;  // active moments' forces at the step's end
   NewtonWorkspace newton_work_;
   NewtonReport report_;
-  std::vector<Scalar> last_normal_;  // N_a used at the last evaluation
-  std::vector<Mat2> last_damping_;   // −∂f_C/∂v per contact point at the last evaluation
-  // Newton's friction iterates (friction_iterate.hpp), while iterating_: the fraction of
-  // the correction an evaluation tries, the step matrix's mass scale, and per contact
-  // point its tangent's diagonal at the last tangent evaluation (for the augmentation r).
-  FrictionIterates drags_;
-  bool iterating_ = false;
-  Scalar iterate_fraction_ = 0, drag_mass_scale_ = 0;
-  std::vector<Scalar> contact_stiffness_;
-  std::vector<Vec2> start_drags_;  // a step's first drags, −f_C of the state it starts from
-  // The friction field's samples per contact point for the step from the current state
-  // (friction_field.hpp), a sweep's places and values (empty without a field).
-  std::vector<FrictionCoefficients> field_coefficients_, field_sample_;
-  std::vector<Vec2> field_places_;
   bool consistent_tangent_ = false;  // step_jacobian(): the exact tangent whatever the options
-  ContactStateChanges state_changes_;  // the contact points' states over a step's Newton evaluations
   std::vector<Scalar> earlier_norms_;  // a step's residual norms before an update of the friction's normal forces
   Index inverted_element_ = -1;      // the element that made the last inadmissible evaluation so
   std::function<void()> step_callback_;  // set_step_callback()

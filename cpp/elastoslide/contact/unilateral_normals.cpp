@@ -1,0 +1,72 @@
+#include "elastoslide/contact/unilateral_normals.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "elastoslide/mesh/face_quadrature.hpp"
+
+namespace elastoslide {
+
+UnilateralNormals::UnilateralNormals(const Model& model, const ContactZone& zone, const std::vector<Face>& faces,
+                                     Scalar stiffness, Scalar weight)
+    : model_(model), nodes_(zone.nodes()), share_(weight / zone.nodes().size()) {
+  // The default penalty: 100 E / h, h = √(area) of the smallest contact face (penalty_contact.hpp).
+  Scalar smallest = INFINITY;
+  for (const Face& f : faces) {
+    Scalar area = 0;
+    integrate_face(model.mesh(), f, [&](const auto&, const auto&, const Vec3&, Scalar da) { area += da; });
+    smallest = std::min(smallest, area);
+  }
+  const Scalar k = stiffness > 0 ? stiffness : 100 * constants_of(model.material()).young / std::sqrt(smallest);
+  for (std::size_t c = 0; c < nodes_.size(); ++c) {
+    const Index eq_y = model.dofs().equation(nodes_[c], 1);
+    equations_.push_back(eq_y);
+    slots_.push_back(eq_y >= 0 ? model.assembler().find_slot(eq_y, eq_y) : -1);
+    stiffness_.push_back(k * zone.areas()[c]);
+  }
+  evaluated_.assign(nodes_.size(), 0);
+  accepted_.assign(nodes_.size(), 0);
+  lagged_.assign(nodes_.size(), 0);
+}
+
+Scalar UnilateralNormals::gap(const NodeArray& u, std::size_t c) const {
+  return model_.mesh().nodes(nodes_[c], 1) + u(nodes_[c], 1);
+}
+
+void UnilateralNormals::add_forces(const NodeArray& u, VecX& residual, SparseMatrix* tangent, Scalar tangent_scale) {
+  for (std::size_t c = 0; c < nodes_.size(); ++c) {
+    const NormalContact nc = penalty_normal(gap(u, c), stiffness_[c]);
+    evaluated_[c] = nc.force;
+    if (equations_[c] < 0) continue;
+    residual[equations_[c]] -= nc.force;
+    if (tangent) tangent->valuePtr()[slots_[c]] += tangent_scale * nc.stiffness;
+  }
+}
+
+bool UnilateralNormals::update_lagged() {
+  // Stay: within 1e-3 of the mean weight share, the friction of each point within 1e-3 of
+  // its Coulomb bound at rest.
+  Scalar change = 0;
+  for (std::size_t c = 0; c < lagged_.size(); ++c) change = std::max(change, std::abs(evaluated_[c] - lagged_[c]));
+  if (change <= 1e-3 * share_) return false;
+  lagged_ = evaluated_;
+  return true;
+}
+
+void UnilateralNormals::set_accepted(const NodeArray& u) {
+  for (std::size_t c = 0; c < accepted_.size(); ++c) accepted_[c] = normal(u, c);
+  lagged_ = accepted_;
+}
+
+Scalar UnilateralNormals::accept(const VecX& u_start, const VecX& u_end, const NodeArray& u) {
+  Scalar work = 0;
+  for (std::size_t c = 0; c < accepted_.size(); ++c) {
+    const Scalar end = normal(u, c);
+    if (equations_[c] >= 0) work += (accepted_[c] + end) * (u_end[equations_[c]] - u_start[equations_[c]]);
+    accepted_[c] = end;
+  }
+  lagged_ = accepted_;
+  return 0.5 * work;
+}
+
+}  // namespace elastoslide
