@@ -3,9 +3,18 @@
 /// Where a dynamic run's wall time goes: accumulated by the Simulation over its advance()
 /// calls, so that benchmarks and users can see what a step costs without a profiler.
 
+#include <chrono>
+
 #include "elastoslide/types.hpp"
 
 namespace elastoslide {
+
+using Clock = std::chrono::steady_clock;
+
+/// Wall-clock seconds since `start`.
+inline double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 /// Wall-clock seconds and counts accumulated over advance() (the static preload of
 /// initialize() is not included). other = total − assembly − factorization − solve: the
