@@ -117,7 +117,9 @@ if(ELASTOSLIDE_TESTS)
 endif()
 
 if(ELASTOSLIDE_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/bench.cpp)
-  add_executable(elastoslide_bench ${PROJECT_SOURCE_DIR}/bench/bench.cpp)
+  # The driver (bench.cpp) and one file a section.
+  file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  add_executable(elastoslide_bench ${BENCH_SOURCES})
   target_link_libraries(elastoslide_bench PRIVATE elastoslide_core)
   # The kernel benchmark times the kernel tests' reference element (distorted_element.hpp).
   target_include_directories(elastoslide_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/cpp)
