@@ -9,8 +9,7 @@
 //
 // This file is the driver: the options, the sections asked for, in order, and the report.
 // Each section is a file of its own (sections.hpp); what they share: timing.hpp,
-// peak_rss.hpp, json.hpp, problem_data.hpp, b1_run.hpp, machine.hpp. The flop count the
-// report's kernel section points to ("see bench.cpp") is in kernel_section.cpp.
+// peak_rss.hpp, json.hpp, problem_data.hpp, b1_run.hpp, machine.hpp.
 #include <omp.h>
 #include <unistd.h>
 

@@ -145,7 +145,7 @@ void kernel_section(Json& json, bool quick) {
   json.field("statistic", "fastest of the trials, after an untimed warm-up");
   json.field("flops_per_point", std::vector<double>{point_flops_common + point_flops_svk,
                                                      point_flops_common + point_flops_neo_hookean});
-  json.field("flops_per_point_order", "st_venant_kirchhoff, neo_hookean (analytic count, see bench.cpp)");
+  json.field("flops_per_point_order", "st_venant_kirchhoff, neo_hookean (analytic count, see kernel_section.cpp)");
   json.field("dense_gemm_gflops", gemm).field("dense_gemm_size", 512);
   json.begin_array("cases");
   for (const KernelResult& k : cases) {
