@@ -1,0 +1,120 @@
+"""The public names of ``elastoslide`` (``es.*``): the curated names of ``__all__`` and every
+module path the package had, with the names each module defined, import as the kind of
+object they were. The lists are those of the package as it was before it was grouped by
+area (issue 26); a name that leaves them is a change of the API, not of its layout."""
+
+import importlib
+import inspect
+import subprocess
+import sys
+
+import pytest
+
+import elastoslide as es
+
+# es.*: elastoslide.__all__, and the version.
+TOP = {
+    "class": "ActiveMoment Beam CheckpointMismatch ControlProblem EndTorque HexMesh NeoHookean NodalForce "
+             "NothingToResume Parameter Results RoughPlane SectionTorque Simulation SolverError StVenantKirchhoff "
+             "StaticResult Study",
+    "function": "build_info load_study optimize solve_static",
+    "module": "programs",
+    "value": "__version__",
+}
+
+# Every module path elastoslide.<name>, with the public names the module defined (kind -> names).
+MODULES = {
+    "elastoslide.animation": {"function": "animate_top_view", "value": "GIF_DPI"},
+    "elastoslide.arguments": {"function": "real whole word"},
+    "elastoslide.cli": {"function": "describe_state draw main plot_case reproduce_paper run_case sweep_study "
+                                    "version_line within_run write_summary", "value": "PRESETS REPRODUCE"},
+    "elastoslide.config": {"class": "Config ConfigError UnknownKey",
+                           "function": "checked guarded load_config make_field make_load make_program matches "
+                                       "parse_config read_toml terms whole",
+                           "value": "LOADS MATERIALS PROGRAMS REQUIRED SCHEMA WAVE"},
+    "elastoslide.config_paths": {"class": "UnknownPath", "function": "child get_path set_path split_path walk",
+                                 "value": "PART"},
+    "elastoslide.control": {"class": "Problem", "value": "BASES CONTROL PARAMETER TORQUE WAVE WAVE_PARAMETERS"},
+    "elastoslide.control_terms": {"class": "Constraint", "function": "constraint number_pair objective_term",
+                                  "value": "CONSTRAINT FEASIBILITY_TOLERANCE OBJECTIVE TERMS TERM_KEYS"},
+    "elastoslide.derived": {"function": "check_quantity com_step_per_period derived_value mean_com_speed",
+                            "value": "AXES QUANTITIES"},
+    "elastoslide.distributed": {"function": "dask_client default_workers map_tasks",
+                                "value": "DEFAULT_RETRIES THREAD_ENVIRONMENT"},
+    "elastoslide.floor": {"class": "RoughPlane", "value": "PATCH_KEYS"},
+    "elastoslide.loads": {"class": "ActiveMoment EndTorque NodalForce SectionTorque", "value": "Torque"},
+    "elastoslide.mesh": {"class": "Beam HexMesh"},
+    "elastoslide.optimization_case": {"function": "draw_history optimize_case write_history_h5"},
+    "elastoslide.optimizers": {"class": "HistoryMismatch OptimizationResult", "function": "optimize",
+                               "value": "CONSTRAINED_METHODS METHODS"},
+    "elastoslide.plots": {"function": "centreline_deflection check_magnify check_results com_displacement "
+                                      "contact_sections house_style new_figure output_indices plot_com "
+                                      "plot_contact_state plot_energies plot_programs plot_shapes "
+                                      "plot_sliding_velocity plot_snapshots plot_trajectory save_figure save_figures "
+                                      "section_contact_state section_sliding_speed start_label time_label "
+                                      "top_view_figure top_view_outlines",
+                          "value": "DPI ENERGY_LABELS LINE_STYLES PROFILE_COUNT PROGRAM_SAMPLES SNAPSHOT_COUNT"},
+    "elastoslide.population": {"class": "ConfigProblem Population RunFailed",
+                               "function": "evaluate_member evaluate_population"},
+    "elastoslide.programs": {"function": "PiecewiseLinear PulseTrain Scaled Sine Sum Trapezoid TravellingWave "
+                                         "as_program"},
+    "elastoslide.provenance": {"function": "provenance"},
+    "elastoslide.results": {"class": "Results ResultsWriter",
+                            "value": "CONTACT_STATES ENERGY_KEYS LAYOUT_VERSION READABLE_LAYOUTS STATES STEP_FIELDS"},
+    "elastoslide.simulation": {"class": "Simulation", "function": "deferred_sigint landing_tolerance",
+                               "value": "DEFAULTS"},
+    "elastoslide.specification": {"class": "CheckpointMismatch NothingToResume",
+                                  "function": "callable_name check_resume specification", "value": "PARTS SAMPLE_TIMES"},
+    "elastoslide.statics": {"class": "StaticResult", "function": "solve_static"},
+    "elastoslide.study": {"class": "Parameter Study StudyError", "function": "sample", "value": "DESIGNS ROW_COLUMNS"},
+    "elastoslide.study_file": {"function": "load_study parse_study", "value": "PARAMETER STUDY"},
+    "elastoslide.study_plots": {"function": "plot_heat_map plot_lines plot_scatter_matrix positions save_study_figures "
+                                           "tick", "value": "FAILED"},
+    "elastoslide.study_task": {"function": "run_point worker_name"},
+    "elastoslide.summary": {"function": "run_summary scalars", "value": "SCALARS"},
+    "elastoslide.sweep": {"class": "SweepResult",
+                          "function": "execute finished_rows lost_row resume_study run_study totals"},
+    "elastoslide.vtk": {"function": "write_vtk"},
+}
+
+# The modules that are attributes of es right after `import elastoslide` (es.simulation.DEFAULTS,
+# es.results.ResultsWriter: code reaches them so, without importing them).
+ATTRIBUTES = ("arguments config config_paths control control_terms derived floor loads mesh optimizers programs "
+              "provenance results simulation specification statics study study_file summary").split()
+
+
+def kind(value) -> str:
+    if inspect.ismodule(value):
+        return "module"
+    if inspect.isclass(value):
+        return "class"
+    return "function" if callable(value) else "value"
+
+
+def named(table: dict) -> list:
+    return [(name, expected) for expected, names in table.items() for name in names.split()]
+
+
+def test_all_is_the_listed_names():
+    assert sorted(es.__all__) == sorted(name for name, _ in named(TOP) if name != "__version__")
+
+
+@pytest.mark.parametrize("name, expected", named(TOP))
+def test_top_level_name(name, expected):
+    assert kind(getattr(es, name)) == expected
+
+
+@pytest.mark.parametrize("path", sorted(MODULES))
+def test_module_path_imports_with_its_names(path):
+    module = importlib.import_module(path)
+    assert getattr(es, path.rpartition(".")[2]) is module
+    for name, expected in named(MODULES[path]):
+        assert kind(getattr(module, name, None)) == expected, f"{path}.{name}"
+
+
+def test_modules_are_attributes_after_import():
+    # A fresh interpreter: here the other tests have imported the modules already.
+    code = (f"import elastoslide as es, importlib\n"
+            f"for name in {ATTRIBUTES!r}:\n"
+            f"    assert getattr(es, name) is importlib.import_module('elastoslide.' + name), name\n")
+    subprocess.run([sys.executable, "-c", code], check=True)
