@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from elastoslide.control import Problem
-from elastoslide.optimizers import optimize
+from elastoslide.control.optimizers import optimize
 
 PRESET = Path(__file__).resolve().parents[1] / "examples" / "control_lateral.toml"
 

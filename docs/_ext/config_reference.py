@@ -1,6 +1,6 @@
 """The configuration reference, generated from the schemas the parsers validate against
-(``elastoslide.config``, ``elastoslide.floor``, ``elastoslide.control``,
-``elastoslide.control_terms``, ``elastoslide.study_file``, ``elastoslide.derived``), so the page
+(``elastoslide.config``, ``elastoslide.model.floor``, ``elastoslide.control.problem``,
+``elastoslide.control.terms``, ``elastoslide.studies.study_file``, ``elastoslide.studies.derived``), so the page
 lists exactly the keys the parsers accept, with their types and defaults.
 
 The descriptions live here; a key without one (a key added to a parser) stops the docs build
@@ -223,7 +223,10 @@ DESCRIPTIONS = {
 
 def tables() -> list[Table]:
     """Every table of the three file formats, with the parsers' own schemas."""
-    from elastoslide import config, control, control_terms, derived, floor, study_file
+    from elastoslide import config
+    from elastoslide.control import problem, terms
+    from elastoslide.model import floor
+    from elastoslide.studies import derived, study_file
 
     def make(id, heading, intro, schema, descriptions, extra=()):
         rows = [(key, kind, _default(default), descriptions.get(key)) for key, kind, default in extra]
@@ -261,21 +264,21 @@ def tables() -> list[Table]:
                     d["travelling_wave"]))
     out += [
         make("control", "`[control]`", "A control problem (`elastoslide optimize PROBLEM.toml`) is a run "
-             "configuration plus this table.", control.CONTROL, d["control"]),
-        make("control-torques", "`[[control.torques]]`", "", control.TORQUE, d["torque"]),
+             "configuration plus this table.", problem.CONTROL, d["control"]),
+        make("control-torques", "`[[control.torques]]`", "", problem.TORQUE, d["torque"]),
     ]
     basis_descriptions = {"bspline": d["bspline"], "piecewise_linear": d["piecewise_linear_basis"],
                           "fourier": d["fourier"]}
-    for kind, schema in control.BASES.items():
+    for kind, schema in problem.BASES.items():
         out.append(make(f"control-basis-{kind}", f'`basis` `type = "{kind}"`', "", schema, basis_descriptions[kind],
                         extra=[]))
     out += [
-        make("control-waves", "`[[control.waves]]`", "", control.WAVE, d["wave"]),
+        make("control-waves", "`[[control.waves]]`", "", problem.WAVE, d["wave"]),
         make("control-wave-parameter", "wave parameter tables",
-             "`amplitude`, `period`, `wavelength` and `phase` of a wave are each a table:", control.PARAMETER,
+             "`amplitude`, `period`, `wavelength` and `phase` of a wave are each a table:", problem.PARAMETER,
              d["wave_parameter"]),
-        make("control-objective", "`[[control.objective]]`", "", control_terms.OBJECTIVE, d["objective"]),
-        make("control-constraints", "`[[control.constraints]]`", "", control_terms.CONSTRAINT, d["constraint"]),
+        make("control-objective", "`[[control.objective]]`", "", terms.OBJECTIVE, d["objective"]),
+        make("control-constraints", "`[[control.constraints]]`", "", terms.CONSTRAINT, d["constraint"]),
         make("study", "study file", "A design study (`elastoslide sweep STUDY.toml`).", study_file.STUDY,
              d["study"]),
         make("study-parameters", "`[[parameters]]`", "", study_file.PARAMETER, d["study_parameter"]),

@@ -9,7 +9,7 @@ trajectory, as ``elastoslide run`` does.
 """
 
 import elastoslide as es
-from elastoslide import plots
+from elastoslide.output import plots
 
 body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(20, 1, 1))
 material = es.StVenantKirchhoff(young=1.7e8, poisson=0.48, density=1.7e3)

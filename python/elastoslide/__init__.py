@@ -3,6 +3,12 @@
 Finite-strain total Lagrangian hex8 finite elements with a C++ core. Coordinates:
 X lateral (width), Y vertical (height, the plane is Y = 0), Z longitudinal
 (length); the tail is the section Z = 0, the head Z = l; torques act about +Y.
+
+The package is grouped as the core and the documentation are: :mod:`elastoslide.model` (the
+body, material, floor, loads and programs, and runs of it), :mod:`elastoslide.output`
+(results, files and figures), :mod:`elastoslide.control` (control problems and their
+optimizers) and :mod:`elastoslide.studies` (design studies and populations on Dask), with the
+command line (:mod:`elastoslide.cli`) and its file formats (:mod:`elastoslide.config`) at the top.
 """
 
 import os
@@ -16,19 +22,24 @@ import os
 os.environ.setdefault("OMP_WAIT_POLICY", "passive")
 os.environ.setdefault("OPENBLAS_THREAD_TIMEOUT", "20")  # 2^20 cycles, ~0.4 ms
 
-from . import programs
+from . import _former_paths
+
+_former_paths.install()  # the module paths of before the areas (elastoslide.sweep, es.simulation, ...)
+__getattr__ = _former_paths.former_module
+
 from ._core import NeoHookean, SolverError, StVenantKirchhoff, __version__, build_info
-from .floor import RoughPlane
-from .loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
-from .mesh import Beam, HexMesh
-from .results import Results
-from .simulation import Simulation
-from .specification import CheckpointMismatch, NothingToResume
-from .statics import StaticResult, solve_static
-from .study import Parameter, Study
-from .study_file import load_study
+from .model import programs
+from .model.floor import RoughPlane
+from .model.loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
+from .model.mesh import Beam, HexMesh
+from .model.simulation import Simulation
+from .model.specification import CheckpointMismatch, NothingToResume
+from .model.statics import StaticResult, solve_static
+from .output.results import Results
+from .studies.study import Parameter, Study
+from .studies.study_file import load_study
 from .control import Problem as ControlProblem
-from .optimizers import optimize
+from .control.optimizers import optimize
 
 __all__ = [
     "ActiveMoment",

@@ -22,9 +22,9 @@ from pathlib import Path
 
 from ._core import SolverError, __version__, build_info
 from .config import ConfigError, load_config
-from .optimizers import METHODS
-from .results import Results
-from .summary import run_summary
+from .control.optimizers import METHODS
+from .output.results import Results
+from .output.summary import run_summary
 
 PRESETS = Path(__file__).parent / "presets"
 # The paper's Program I and Program II under both readings of "M1 = M2" (equal moment
@@ -77,7 +77,7 @@ def main(argv=None) -> int:
         elif args.command == "sweep":
             return sweep_study(args)
         elif args.command == "optimize":
-            from .optimization_case import optimize_case
+            from .control.optimization_case import optimize_case
 
             optimize_case(args.problem, args.out, args.method, args.max_evaluations, args.resume, not args.quiet)
         else:
@@ -128,8 +128,8 @@ def run_case(config_path, out, progress: bool = True) -> Results:
 
 def sweep_study(args) -> int:
     """``elastoslide sweep``: run or resume a study; 130 if interrupted (Ctrl-C), else 0."""
-    from .study_file import load_study
-    from .sweep import resume_study, run_study
+    from .studies.study_file import load_study
+    from .studies.sweep import resume_study, run_study
 
     where = {"scheduler": args.scheduler, "workers": args.workers, "progress": not args.quiet}
     if args.resume is not None:
@@ -167,8 +167,8 @@ def describe_state(results) -> str:
 
 
 def draw(config, results, out: Path) -> None:
-    from .animation import animate_top_view
-    from .plots import save_figures
+    from .output.animation import animate_top_view
+    from .output.plots import save_figures
 
     if len(results.time) < 2:
         return  # nothing happened yet: no figures to draw
@@ -195,7 +195,7 @@ def write_summary(config, results, out: Path, wall: float) -> dict:
 def reproduce_paper(out, progress: bool = True) -> dict:
     """Programs I and II of the paper and the sign study, each in its own directory, plus
     ``sign_study.png`` comparing the two readings of M1 = M2."""
-    from .plots import plot_shapes, save_figure
+    from .output.plots import plot_shapes, save_figure
 
     out = Path(out)
     runs = {name: run_case(PRESETS / f"{name}.toml", out / name, progress) for name in REPRODUCE}

@@ -29,12 +29,12 @@ from dataclasses import dataclass, field
 from numbers import Real
 from pathlib import Path
 
-from . import programs as pg
+from .model import programs as pg
 from ._core import NeoHookean, StVenantKirchhoff
-from .floor import RoughPlane
-from .loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
-from .mesh import Beam
-from .simulation import DEFAULTS, Simulation
+from .model.floor import RoughPlane
+from .model.loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
+from .model.mesh import Beam
+from .model.simulation import DEFAULTS, Simulation
 
 try:
     import tomllib

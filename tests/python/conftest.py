@@ -39,7 +39,7 @@ def sigint_raises():
 
 @pytest.fixture(scope="session")
 def dask_cluster():
-    from elastoslide.distributed import dask_client
+    from elastoslide.studies.distributed import dask_client
 
     with dask_client(workers=2) as client:
         yield client

@@ -123,7 +123,7 @@ def test_active_moment_about_x_lifts_a_floating_body_out_of_the_plane():
         # The two runs are compared to 5 %: each Δt-converged, with the step error's tolerance
         # at 1/100 of the default (~350 steps; at the default the lift at 0.03 s is 3 % off the
         # converged one, and the comparison fails), and Newton solved tightly.
-        res = sim.run(t_end=0.03, dt=1e-3, output_interval=0.03, tolerance=es.simulation.DEFAULTS.tolerance / 100,
+        res = sim.run(t_end=0.03, dt=1e-3, output_interval=0.03, tolerance=es.model.simulation.DEFAULTS.tolerance / 100,
                       newton_tolerance=1e-12)
         assert len(res.step_dt) < 1000
         return res

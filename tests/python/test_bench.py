@@ -178,8 +178,8 @@ def test_workloads_mirror_the_presets(report):
     assert floor["contact"] == "unilateral"
     for preset in (program_i, gait, snake, lifting):  # the defaults, as the bench runs them
         assert set(preset.run) >= {"tolerance", "dt"} and preset.run["dt"] is None
-        assert preset.run["tolerance"] == es.simulation.DEFAULTS.tolerance
-        assert preset.simulation["integrator"] == es.simulation.DEFAULTS.integrator
+        assert preset.run["tolerance"] == es.model.simulation.DEFAULTS.tolerance
+        assert preset.simulation["integrator"] == es.model.simulation.DEFAULTS.integrator
 
 
 def trapezoid(t, w, start, amplitude):

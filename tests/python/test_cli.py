@@ -16,8 +16,9 @@ from matplotlib.image import imread
 from PIL import Image
 
 import elastoslide as es
-from elastoslide import cli, plots
+from elastoslide import cli
 from elastoslide.config import ConfigError, load_config, parse_config
+from elastoslide.output import plots
 
 SMALL = """
 title = "small run"

@@ -20,7 +20,7 @@ import config_reference  # noqa: E402
 
 from elastoslide.config import ConfigError, parse_config, read_toml  # noqa: E402
 from elastoslide.control import Problem  # noqa: E402
-from elastoslide.study_file import parse_study  # noqa: E402
+from elastoslide.studies.study_file import parse_study  # noqa: E402
 
 EXAMPLES = ROOT / "examples"
 UNKNOWN = "zz_not_a_key"

@@ -12,7 +12,7 @@ import pytest
 
 from elastoslide.config import ConfigError
 from elastoslide.control import Problem
-from elastoslide.optimizers import optimize
+from elastoslide.control.optimizers import optimize
 
 SPEC = {
     "body": {"length": 0.1, "width": 0.005, "height": 0.005, "divisions": [10, 2, 1]},

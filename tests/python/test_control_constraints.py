@@ -18,8 +18,8 @@ import pytest
 
 from elastoslide.config import ConfigError
 from elastoslide.control import Problem
-from elastoslide.control_terms import FEASIBILITY_TOLERANCE
-from elastoslide.optimizers import HistoryMismatch, optimize
+from elastoslide.control.optimizers import HistoryMismatch, optimize
+from elastoslide.control.terms import FEASIBILITY_TOLERANCE
 
 BUDGET = 1e-8  # [N²·m²·s]: constant torques of 5e-4 N·m at both ends spend 1e-8 in 20 ms
 

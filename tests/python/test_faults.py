@@ -378,7 +378,7 @@ def test_plot_says_a_run_never_finished(tmp_path, capsys):
     directory.mkdir()
     (directory / "config.toml").write_text(SMALL)
     res = torqued(1e-3).run(t_end=0.004, dt=1e-3, output_interval=1e-3)
-    writer = es.results.ResultsWriter(directory / "results.h5", BODY.nodes, BODY.elements, res.contact_nodes)
+    writer = es.output.results.ResultsWriter(directory / "results.h5", BODY.nodes, BODY.elements, res.contact_nodes)
     for k in range(3):  # three outputs, then the process "dies": the file is never closed
         writer.append({key: value[k] for key, value in snapshot_arrays(res).items()})
     writer.file.flush()
@@ -408,8 +408,8 @@ def test_a_full_disk_is_an_os_error_keeping_the_results(tmp_path, monkeypatch):
     # The disk fills up after three outputs: the run stops with an OSError naming the
     # file, its results so far in memory, and the file closed as "failed" with them.
     free = iter([10**12] * 3 + [0] * 100)
-    real = es.results.shutil.disk_usage
-    monkeypatch.setattr(es.results.shutil, "disk_usage", lambda path: real(path)._replace(free=next(free)))
+    real = es.output.results.shutil.disk_usage
+    monkeypatch.setattr(es.output.results.shutil, "disk_usage", lambda path: real(path)._replace(free=next(free)))
     with pytest.raises(OSError, match="the disk is full") as info:
         torqued(1e-3).run(t_end=0.005, dt=1e-3, output_interval=1e-3, out=tmp_path / "run.h5")
     kept = info.value.results

@@ -118,8 +118,8 @@ def test_contact_outputs_of_a_strip_lifted_at_its_head(tmp_path):
     # through HDF5 and VTK, and the contact-state map draws them.
     import meshio
 
-    from elastoslide import plots
-    from elastoslide.results import CONTACT_STATES
+    from elastoslide.output import plots
+    from elastoslide.output.results import CONTACT_STATES
 
     strip = es.Beam(length=0.1, width=0.005, height=0.001, divisions=(20, 2, 1))
     q = 1.7e3 * G * 0.005 * 0.001
@@ -205,7 +205,7 @@ def preset_speed(name, divisions, floor=None, loads=None, tolerance_factor=1.0):
     cfg = load_config(PRESETS / f"{name}.toml")
     body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=divisions)
     res = es.Simulation(body, cfg.material, floor or cfg.floor, loads or cfg.loads, gravity=G).run(
-        t_end=2.0, output_interval=0.5, tolerance=es.simulation.DEFAULTS.tolerance * tolerance_factor)
+        t_end=2.0, output_interval=0.5, tolerance=es.model.simulation.DEFAULTS.tolerance * tolerance_factor)
     assert res.time[2] == pytest.approx(1.0) and res.time[4] == pytest.approx(2.0)
     moved = res.com[4] - res.com[2]
     return np.array([moved[0], moved[2]]) / 0.1 / 2

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import elastoslide as es
-from elastoslide.specification import specification
+from elastoslide.model.specification import specification
 
 G = 9.81
 NAN = float("nan")

@@ -11,8 +11,8 @@ from matplotlib.image import imread
 from PIL import Image
 
 import elastoslide as es
-from elastoslide import plots
-from elastoslide.animation import animate_top_view
+from elastoslide.output import plots
+from elastoslide.output.animation import animate_top_view
 
 WIDTH, LENGTH = 0.005, 0.1
 

@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 
 from elastoslide import cli
-from elastoslide.population import ConfigProblem, evaluate_population
-from elastoslide.study_file import load_study
+from elastoslide.studies.population import ConfigProblem, evaluate_population
+from elastoslide.studies.study_file import load_study
 
 # The workers cannot import this test module: its problem classes travel by value.
 cloudpickle.register_pickle_by_value(sys.modules[__name__])

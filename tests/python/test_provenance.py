@@ -12,7 +12,7 @@ from pathlib import Path
 import h5py
 
 import elastoslide as es
-from elastoslide.summary import run_summary
+from elastoslide.output.summary import run_summary
 
 ROOT = Path(__file__).resolve().parents[2]
 

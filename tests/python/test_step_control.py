@@ -38,7 +38,7 @@ def test_spin_with_the_defaults_agrees_with_its_reference():
     # (an inverted element at t = 0.58 s after 70 s of trapezoidal steps).
     sim = spin((40, 2, 2))
     run = sim.run(0.6, output_interval=0.01)
-    reference = sim.run(0.6, tolerance=es.simulation.DEFAULTS.tolerance / 100, newton_tolerance=1e-12,
+    reference = sim.run(0.6, tolerance=es.model.simulation.DEFAULTS.tolerance / 100, newton_tolerance=1e-12,
                         output_interval=0.01)
     largest = np.abs(reference.rotation).max()
     assert largest > 2 * math.pi  # it spins

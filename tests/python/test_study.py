@@ -11,10 +11,10 @@ import pytest
 from elastoslide import cli
 from elastoslide.config import ConfigError, parse_config
 from elastoslide.config_paths import UnknownPath, get_path, set_path, split_path
-from elastoslide.derived import check_quantity, derived_value
-from elastoslide.study import Parameter, Study, StudyError
-from elastoslide.study_file import load_study, parse_study
-from elastoslide.summary import SCALARS, run_summary, scalars
+from elastoslide.output.summary import SCALARS, run_summary, scalars
+from elastoslide.studies.derived import check_quantity, derived_value
+from elastoslide.studies.study import Parameter, Study, StudyError
+from elastoslide.studies.study_file import load_study, parse_study
 
 BASE = tomllib.loads((cli.PRESETS / "paper_program_II_bending.toml").read_text())
 EXAMPLE = cli.PRESETS / "study_program_II.toml"

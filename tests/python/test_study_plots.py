@@ -9,8 +9,8 @@ import pandas as pd
 from matplotlib.image import imread
 
 from elastoslide import cli
-from elastoslide.study import Parameter, Study
-from elastoslide.study_plots import plot_heat_map, save_study_figures
+from elastoslide.studies.study import Parameter, Study
+from elastoslide.studies.study_plots import plot_heat_map, save_study_figures
 
 BASE = tomllib.loads((cli.PRESETS / "paper_program_II_bending.toml").read_text())
 

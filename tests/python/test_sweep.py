@@ -20,9 +20,9 @@ from matplotlib.image import imread
 import elastoslide as es
 from elastoslide import cli
 from elastoslide.config import parse_config
-from elastoslide.study import Parameter, Study
-from elastoslide.study_file import load_study
-from elastoslide.sweep import finished_rows, resume_study, run_study
+from elastoslide.studies.study import Parameter, Study
+from elastoslide.studies.study_file import load_study
+from elastoslide.studies.sweep import finished_rows, resume_study, run_study
 
 BASE = tomllib.loads((cli.PRESETS / "paper_program_II_bending.toml").read_text())
 COARSE = {"body.divisions": [10, 1, 1]}

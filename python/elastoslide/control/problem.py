@@ -42,12 +42,12 @@ import copy
 
 import numpy as np
 
-from . import _core
-from .config import (NUMBER, REQUIRED, TEXT, ConfigError, checked, guarded, make_program, matches, parse_config,
+from .. import _core
+from ..config import (NUMBER, REQUIRED, TEXT, ConfigError, checked, guarded, make_program, matches, parse_config,
                      read_toml)
-from .control_terms import FEASIBILITY_TOLERANCE, constraint, number_pair, objective_term
-from .loads import ActiveMoment, EndTorque, SectionTorque
-from .simulation import Simulation
+from .terms import FEASIBILITY_TOLERANCE, constraint, number_pair, objective_term
+from ..model.loads import ActiveMoment, EndTorque, SectionTorque
+from ..model.simulation import Simulation
 
 CONTROL = {"method": (TEXT, "L-BFGS-B"), "max_iterations": (NUMBER, 30), "max_evaluations": (NUMBER, 200),
            "population": (NUMBER, 8), "sigma": (NUMBER, 0.3), "torques": ("a list of tables", []),

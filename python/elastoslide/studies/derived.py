@@ -13,8 +13,8 @@ import math
 
 import numpy as np
 
-from .config import NUMBER, REQUIRED, ANY, ConfigError, checked, matches
-from .config_paths import get_path
+from ..config import NUMBER, REQUIRED, ANY, ConfigError, checked, matches
+from ..config_paths import get_path
 
 AXES = {"x": 0, "z": 2}  # lateral, longitudinal
 

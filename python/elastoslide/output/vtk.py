@@ -7,7 +7,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from . import _core
+from .. import _core
 
 _VOIGT_TO_FULL = [[0, 3, 5], [3, 1, 4], [5, 4, 2]]
 

@@ -7,7 +7,7 @@ from numbers import Real
 
 import numpy as np
 
-from . import _core
+from .. import _core
 from .programs import as_program
 
 

@@ -14,10 +14,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .config import NUMBER, ConfigError, UnknownKey, matches, parse_config
-from .config_paths import UnknownPath, get_path, set_path
+from ..config import NUMBER, ConfigError, UnknownKey, matches, parse_config
+from ..config_paths import UnknownPath, get_path, set_path
 from .derived import check_quantity
-from .summary import SCALARS
+from ..output.summary import SCALARS
 
 DESIGNS = ("grid", "list", "random")
 # Columns of a study table besides the parameters and outputs.

@@ -5,7 +5,7 @@ records it."""
 
 from __future__ import annotations
 
-from ._core import __version__, build_info
+from .._core import __version__, build_info
 
 
 def provenance() -> dict:

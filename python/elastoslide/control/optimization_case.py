@@ -21,10 +21,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .control import Problem
-from .control_terms import FEASIBILITY_TOLERANCE
+from .problem import Problem
+from .terms import FEASIBILITY_TOLERANCE
 from .optimizers import optimize
-from .provenance import provenance
+from ..output.provenance import provenance
 
 
 def optimize_case(problem_path, out, method: str | None = None, max_evaluations: int | None = None,
@@ -63,7 +63,7 @@ def optimize_case(problem_path, out, method: str | None = None, max_evaluations:
         summary["feasibility_tolerance"] = FEASIBILITY_TOLERANCE
     draw_history(result.history, out / "objective.png", title)
     write_history_h5(result.history, problem, out / "history.h5")
-    from .plots import save_figures
+    from ..output.plots import save_figures
 
     (out / "best").mkdir(exist_ok=True)
     best = problem.run(result.theta, out=out / "best" / "results.h5")
@@ -101,7 +101,7 @@ def write_history_h5(history: list, problem: Problem, path: Path) -> Path:
 
 def draw_history(history: list, path: Path, title: str) -> Path:
     """J of each evaluation and the best feasible one so far, as PNG at `path`."""
-    from .plots import new_figure, save_figure
+    from ..output.plots import new_figure, save_figure
 
     values = np.array([row["value"] for row in history])
     feasible = np.array([row["max_violation"] <= FEASIBILITY_TOLERANCE for row in history])

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from . import _core
+from .. import _core
 from .arguments import real, word
 from .specification import callable_name
 

@@ -19,7 +19,7 @@ import math
 from dataclasses import dataclass
 from numbers import Real
 
-from .config import NUMBER, REQUIRED, TEXT, ConfigError, checked, matches
+from ..config import NUMBER, REQUIRED, TEXT, ConfigError, checked, matches
 
 TERMS = ("com_displacement", "distance_to_target", "heading", "effort", "mean_speed", "friction_dissipation")
 TERM_KEYS = {"term": (TEXT, REQUIRED), "direction": ("a list of two numbers", None),

@@ -6,8 +6,8 @@ multi-start of gradient optimizers stepping together, is one call of
 :func:`evaluate_population`::
 
     import cma
-    from elastoslide.distributed import dask_client
-    from elastoslide.population import ConfigProblem, evaluate_population
+    from elastoslide.studies.distributed import dask_client
+    from elastoslide.studies.population import ConfigProblem, evaluate_population
 
     problem = ConfigProblem(study, "lateral_step_per_period")   # θ = the study's parameters
     strategy = cma.CMAEvolutionStrategy(x0, sigma0, {"seed": 1})

@@ -7,7 +7,7 @@ from numbers import Integral
 
 import numpy as np
 
-from . import _core
+from .. import _core
 from .arguments import real
 
 

@@ -8,12 +8,12 @@ import signal
 
 import numpy as np
 
-from . import _core
+from .. import _core
 from .arguments import real, word
 from .floor import RoughPlane
 from .loads import ActiveMoment, NodalForce, Torque
 from .mesh import HexMesh
-from .results import Results
+from ..output.results import Results
 from .specification import NothingToResume, check_resume, specification
 
 # The package's run options; every default is the core's (cpp/elastoslide/model/simulation.hpp).
@@ -262,7 +262,7 @@ class Simulation:
         snapshots = [sim.snapshot_at(start)]
         writer = None
         if out is not None:
-            from .results import ResultsWriter
+            from ..output.results import ResultsWriter
 
             writer = ResultsWriter(out, mesh.nodes, mesh.elements, sim.contact_nodes, spec)
             writer.append(snapshots[0])

@@ -25,7 +25,7 @@ from pathlib import Path
 import pandas as pd
 
 from .distributed import DEFAULT_RETRIES, dask_client, map_tasks
-from .provenance import provenance
+from ..output.provenance import provenance
 from .study import Study, StudyError
 from .study_file import parse_study
 from .study_plots import save_study_figures

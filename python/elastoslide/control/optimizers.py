@@ -34,8 +34,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .control import Problem
-from .control_terms import FEASIBILITY_TOLERANCE
+from .problem import Problem
+from .terms import FEASIBILITY_TOLERANCE
 
 METHODS = ("L-BFGS-B", "SLSQP", "trust-constr", "cma")
 CONSTRAINED_METHODS = ("SLSQP", "trust-constr")
@@ -170,7 +170,7 @@ class _Evaluator:
         """J at each of `xs`, those not in the history evaluated as one population by the
         design studies' evaluator (:func:`elastoslide.population.evaluate_population`: in this
         process, or on a Dask `client`); each gets the population's wall time divided by its size."""
-        from .population import evaluate_population
+        from ..studies.population import evaluate_population
 
         thetas = [self.theta(x) for x in xs]
         rows = [self.cached(theta, False) for theta in thetas]

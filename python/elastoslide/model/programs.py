@@ -13,7 +13,7 @@ from numbers import Real
 
 import numpy as np
 
-from . import _core
+from .. import _core
 from .arguments import real, whole
 
 

@@ -8,9 +8,9 @@ import math
 import os
 import time
 
-from .config import parse_config
+from ..config import parse_config
 from .derived import derived_value
-from .summary import run_summary, scalars
+from ..output.summary import run_summary, scalars
 
 
 def run_point(task: dict) -> dict:

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .plots import house_style, new_figure, save_figure
+from ..output.plots import house_style, new_figure, save_figure
 
 FAILED = {"marker": "x", "color": "C3", "linestyle": "none"}
 

@@ -28,7 +28,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .config import ANY, FLAG, NUMBER, REQUIRED, TABLE, TEXT, checked, load_config, read_toml
+from ..config import ANY, FLAG, NUMBER, REQUIRED, TABLE, TEXT, checked, load_config, read_toml
 from .study import Parameter, Study, StudyError
 
 STUDY = {"title": (TEXT, ""), "base": (ANY, REQUIRED), "design": (TEXT, "grid"), "samples": (NUMBER, None),

@@ -21,7 +21,7 @@ import json
 
 import numpy as np
 
-from . import _core
+from .. import _core
 from .loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
 
 PARTS = ("model", "material", "loads", "floor", "integrator")
