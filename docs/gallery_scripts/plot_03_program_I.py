@@ -4,7 +4,7 @@ The paper's Program I on a coarse mesh
 
 A torque pulse at the tail, then an opposite one at the head (``examples/paper_program_I.toml``),
 on a 20×1×1 mesh of the paper's beam: the body turns and back, and its centre of mass runs a
-small loop. The figure functions of :mod:`elastoslide.plots` draw the programs and the
+small loop. The figure functions of :mod:`elastoslide.output.plots` draw the programs and the
 trajectory, as ``elastoslide run`` does.
 """
 

@@ -1,7 +1,7 @@
 """Command line: ``elastoslide run CONFIG --out DIR``, ``elastoslide reproduce --out DIR``,
 ``elastoslide plot DIR``, ``elastoslide sweep STUDY --out DIR`` (a design study on Dask,
-see :mod:`elastoslide.sweep`), ``elastoslide optimize PROBLEM --out DIR`` (a control problem,
-see :mod:`elastoslide.optimization_case`).
+see :mod:`elastoslide.studies.sweep`), ``elastoslide optimize PROBLEM --out DIR`` (a control problem,
+see :mod:`elastoslide.control.optimization_case`).
 
 Exit codes: 0 done, 1 a solver failure, 2 bad input (a configuration, a file), 130
 interrupted (Ctrl-C; what was computed is kept and plotted).

@@ -1,14 +1,14 @@
 """``elastoslide optimize PROBLEM --out DIR``: an optimization into a directory.
 
 The directory holds ``problem.toml`` (the problem optimized), ``history.csv`` (every
-evaluation, see :mod:`elastoslide.optimizers`; ``--resume`` continues from it) and the same
+evaluation, see :mod:`elastoslide.control.optimizers`; ``--resume`` continues from it) and the same
 as arrays in ``history.h5`` (:func:`write_history_h5`),
 ``objective.png`` (J per evaluation and the best so far), ``summary.json`` (the method,
 counts, wall time, the start's and the best θ and J with its terms; with constraints, their
 values at the best point, whether each holds, and the feasibility tolerance), and ``best/``:
 the best parameters' run from the problem's start with the run figures (programs,
 trajectory, …) and ``results.h5``. The best point of a constrained problem is its best
-feasible one (see :mod:`elastoslide.optimizers`).
+feasible one (see :mod:`elastoslide.control.optimizers`).
 """
 
 from __future__ import annotations

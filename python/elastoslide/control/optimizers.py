@@ -4,14 +4,14 @@ baseline; progress, a history file and resume.
 
 The optimizers work in the parameters scaled to their bounds, x = (θ − lower) / (upper − lower)
 ∈ [0, 1] (torques of 1e-3 N·m beside periods of 0.5 s), over the free parameters (those whose
-bounds differ), and scipy's on J / |J(start)|; the history stores θ and J themselves.
+bounds differ), and scipy's on ``J / |J(start)|``; the history stores θ and J themselves.
 
 Constraints (the problem's ``[[control.constraints]]``): SLSQP and trust-constr take them as
 inequalities (upper − c) / s ≥ 0 and (c − lower) / s ≥ 0, s the constraint's scale, with their
 exact Jacobians dc/dx = dc/dθ · (upper − lower) in the same scaled parameters; J, its gradient
 and the constraints at one θ come from one run. L-BFGS-B and CMA-ES refuse a constrained
 problem. The best point of a constrained run is its best feasible one (every constraint within
-:data:`~elastoslide.control_terms.FEASIBILITY_TOLERANCE` of its scale), else the least infeasible.
+:data:`~elastoslide.control.terms.FEASIBILITY_TOLERANCE` of its scale), else the least infeasible.
 
 History: a CSV file, one row an evaluation: ``evaluation``, ``value``, ``gradient_norm`` (of
 dJ/dθ; empty for CMA-ES), ``wall_seconds`` (of that evaluation), with constraints
@@ -168,7 +168,7 @@ class _Evaluator:
 
     def population(self, xs, client) -> list:
         """J at each of `xs`, those not in the history evaluated as one population by the
-        design studies' evaluator (:func:`elastoslide.population.evaluate_population`: in this
+        design studies' evaluator (:func:`elastoslide.studies.population.evaluate_population`: in this
         process, or on a Dask `client`); each gets the population's wall time divided by its size."""
         from ..studies.population import evaluate_population
 
@@ -301,7 +301,7 @@ def optimize(problem: Problem, method: str = "L-BFGS-B", theta0=None, max_iterat
 
     client : distributed.Client, optional
         CMA-ES: evaluate each generation on this Dask cluster (see
-        :func:`elastoslide.distributed.dask_client`); None: in this process.
+        :func:`elastoslide.studies.distributed.dask_client`); None: in this process.
 
     Returns
     -------

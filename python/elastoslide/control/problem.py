@@ -28,7 +28,7 @@ stay fixed) plus a ``[control]`` table::
                                      # mean_speed: direction and window = [s] before t_end
     [[control.constraints]]          # a term held within bounds (SLSQP, trust-constr)
     term = "effort"                  # the objective's terms and keys, no weight
-    upper = 1e-6                     # and/or lower; label, scale: see elastoslide.control_terms
+    upper = 1e-6                     # and/or lower; label, scale: see elastoslide.control.terms
 
 On B-spline and piecewise-linear bases a bound on the coefficients bounds the torque itself
 (the program lies in the convex hull of its coefficients); on a Fourier basis it does not.
@@ -86,7 +86,7 @@ class Problem:
     objective : list of tuple
         The objective's terms as the core takes them (name, weight, (X, Z) vector, window).
     constraints : list of Constraint
-        The terms held within bounds (:mod:`elastoslide.control_terms`), in the order of
+        The terms held within bounds (:mod:`elastoslide.control.terms`), in the order of
         :meth:`constraint_values`.
     t_end : float
     step_times : list of float or None
@@ -206,7 +206,7 @@ class Problem:
             ``constraints`` (label -> value), ``constraint_gradients`` (label -> d/dθ, shape
             (n,); empty without the gradient), ``max_violation`` (the largest of the
             constraints' :meth:`Constraint.violation`, 0 without constraints), ``feasible``
-            (max_violation within :data:`~elastoslide.control_terms.FEASIBILITY_TOLERANCE`),
+            (max_violation within :data:`~elastoslide.control.terms.FEASIBILITY_TOLERANCE`),
             ``step_times``, ``com`` (shape (3,)) and ``rotation`` at the end, ``wall_seconds``.
         """
         theta = self._checked(theta)
@@ -238,7 +238,7 @@ class Problem:
         return float(self.evaluate(theta)["value"])
 
     def __call__(self, theta) -> float:
-        """J(θ): the problem as the population evaluator (:mod:`elastoslide.population`) calls it."""
+        """J(θ): the problem as the population evaluator (:mod:`elastoslide.studies.population`) calls it."""
         return self.value(theta)
 
     def value_and_gradient(self, theta) -> tuple[float, np.ndarray]:

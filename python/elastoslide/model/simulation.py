@@ -179,10 +179,10 @@ class Simulation:
             checkpoint's time); outputs continue on the same grid. The file's stored
             specification must equal this simulation's (same body, element, clamp,
             material, loads, gravity, floor and integrator), else
-            :class:`~elastoslide.specification.CheckpointMismatch` names what differs.
+            :class:`~elastoslide.model.specification.CheckpointMismatch` names what differs.
             A `t_end` not after the checkpoint's time (the time of the file's last output,
             to within the core's landing tolerance 1e-12 max(1, t)) is refused, always,
-            with :class:`~elastoslide.specification.NothingToResume`.
+            with :class:`~elastoslide.model.specification.NothingToResume`.
         adaptive : bool
             False: fixed steps of `dt` (for Δt studies), without error control.
         newton_tolerance : float

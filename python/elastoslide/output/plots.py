@@ -277,7 +277,7 @@ def section_sliding_speed(results):
 def plot_sliding_velocity(results, profile_times=None,
                           title: str = "Sliding velocity along the body") -> Figure:
     """Sliding speed along the body over time (Fig 10): a space-time map (left) and
-    profiles at a few instants (right), each cross-section's mean |v_T|.
+    profiles at a few instants (right), each cross-section's mean ``|v_T|``.
 
     Parameters
     ----------

@@ -57,7 +57,7 @@ class ResultsWriter:
     Ctrl-C loses nothing already computed. The layout is that of :meth:`Results.save`;
     the file says ``state = "running"`` until :meth:`close`.
 
-    `specification` (part -> text, from :func:`elastoslide.specification.specification`)
+    `specification` (part -> text, from :func:`elastoslide.model.specification.specification`)
     is stored in the group ``specification/``'s attributes, for resume to check."""
 
     def __init__(self, path, reference_nodes, elements, contact_nodes, specification=None):
@@ -272,7 +272,7 @@ class Results:
         ``dt``, ``newton_iterations``, ``factorizations``, ``error``, ``rejections``),
         ``contact_nodes (C,)``, ``mesh/nodes (N, 3)``, ``mesh/elements (E, 8)``, group
         ``specification/`` (its attributes: the run's specification, see
-        :mod:`elastoslide.specification`; empty here); attributes ``layout_version`` (4),
+        :mod:`elastoslide.model.specification`; empty here); attributes ``layout_version`` (4),
         ``state``, ``message``, ``interrupted``, ``elastoslide_version`` and ``build`` (the
         core's build as JSON, :func:`elastoslide.build_info`). Files written by a run also hold
         ``checkpoint/`` (the state at the last output), from which :meth:`Simulation.run`
@@ -325,7 +325,7 @@ class Results:
             )
 
     def to_vtk(self, directory, body, material, element: str = "stabilized"):
-        """ParaView series ``directory/results.pvd`` (see :func:`elastoslide.vtk.write_vtk`)."""
+        """ParaView series ``directory/results.pvd`` (see :func:`elastoslide.output.vtk.write_vtk`)."""
         from .vtk import write_vtk
 
         return write_vtk(self, body, material, directory, element)

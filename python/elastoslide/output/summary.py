@@ -40,7 +40,7 @@ def run_summary(config, results, wall: float) -> dict:
         ``newton_iterations``, ``com_displacement_m`` (``x``, ``z``: end minus start [m]),
         ``max_com_excursion_m`` (largest in-plane distance from the start [m]),
         ``energy_J`` (each term at the end [J]), ``timings`` (the core's) and ``elastoslide``
-        (the version and the core's build, :func:`elastoslide.provenance.provenance`).
+        (the version and the core's build, :func:`elastoslide.output.provenance.provenance`).
     """
     moved = results.com[-1] - results.com[0]
     return {

@@ -2,8 +2,8 @@
 single-threaded worker processes or for an existing scheduler, and :func:`map_tasks`,
 which runs a function on many plain inputs and hands back each result as it finishes.
 
-Design studies (:mod:`elastoslide.sweep`) and optimizer populations
-(:mod:`elastoslide.population`) run through these two, under the same rules: each task
+Design studies (:mod:`elastoslide.studies.sweep`) and optimizer populations
+(:mod:`elastoslide.studies.population`) run through these two, under the same rules: each task
 carries plain data (a configuration dict; a parameter vector with its problem), never a
 core object; tasks are not pure (``pure=False``: a run is always run); a task whose
 worker died is started again on another, up to `retries` times.

@@ -116,13 +116,13 @@ def evaluate_population(problem, thetas, client=None, gradient: bool = False, re
     thetas : array_like, shape (P, n)
         The population.
     client : distributed.Client, optional
-        Evaluate on this cluster (see :func:`elastoslide.distributed.dask_client`);
+        Evaluate on this cluster (see :func:`elastoslide.studies.distributed.dask_client`);
         None: one after the other in this process.
     gradient : bool
         Also return the gradients.
     retries : int
         Re-runs of a task that raised (a task whose worker died is started again by the
-        scheduler, see :func:`elastoslide.distributed.dask_client`).
+        scheduler, see :func:`elastoslide.studies.distributed.dask_client`).
     progress : bool
         Show a progress bar (on a cluster).
 

@@ -1,8 +1,8 @@
 """A design study: a base run configuration, the parameters varied at their config
 paths (a grid, a list or seeded random samples) and the outputs recorded for each run.
 Built in Python (:class:`Study`, :class:`Parameter`) or read from a study file
-(:func:`elastoslide.study_file.load_study`, which gives the layout); run by
-:func:`elastoslide.sweep.run_study`.
+(:func:`elastoslide.studies.study_file.load_study`, which gives the layout); run by
+:func:`elastoslide.studies.sweep.run_study`.
 """
 
 from __future__ import annotations
@@ -77,7 +77,7 @@ class Parameter:
 
 @dataclass
 class Study:
-    """A design study (its file layout, key by key: :mod:`elastoslide.study_file`).
+    """A design study (its file layout, key by key: :mod:`elastoslide.studies.study_file`).
 
     Parameters
     ----------
@@ -85,7 +85,7 @@ class Study:
         The run configuration (as parsed from its TOML).
     parameters : list of Parameter
     outputs : list of str
-        Run-summary scalars to record, by dotted name (``elastoslide.summary.SCALARS``).
+        Run-summary scalars to record, by dotted name (``elastoslide.output.summary.SCALARS``).
     derived : dict of str to dict
         Named derived quantities: name -> ``{"quantity": ..., its keys}``.
     design : {"grid", "list", "random"}
@@ -255,7 +255,7 @@ class Study:
 
     def to_dict(self) -> dict:
         """The study in the layout of a study file, its base inline (``study.json`` of a
-        study directory, read back by :func:`elastoslide.study_file.parse_study`)."""
+        study directory, read back by :func:`elastoslide.studies.study_file.parse_study`)."""
         keys = {"title": self.title, "base": self.base, "design": self.design, "samples": self.samples,
                 "seed": self.seed, "outputs": self.outputs, "save_results": self.save_results,
                 "fixed": self.fixed, "parameters": [p.to_dict() for p in self.parameters], "derived": self.derived}

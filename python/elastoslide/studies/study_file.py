@@ -1,4 +1,4 @@
-"""Study files: a design study in TOML, read into a :class:`elastoslide.study.Study`
+"""Study files: a design study in TOML, read into a :class:`elastoslide.studies.study.Study`
 (its validation names the problem).
 
 Layout of a study file (``examples/study_program_II.toml``)::
@@ -10,7 +10,7 @@ Layout of a study file (``examples/study_program_II.toml``)::
                                          # (the i-th values together) or "random"
     samples = 16                         # random: how many points,
     seed = 0                             #   drawn with this seed
-    outputs = ["com_displacement_m.x"]   # run-summary scalars (elastoslide.summary.SCALARS)
+    outputs = ["com_displacement_m.x"]   # run-summary scalars (elastoslide.output.summary.SCALARS)
     save_results = false                 # true: each run's Results in runs/run_<index>.h5
     [fixed]                              # the same change in every run, by quoted path:
     "run.dt" = 2e-3                      #   "body.divisions" = [20, 2, 2], ...
@@ -19,7 +19,7 @@ Layout of a study file (``examples/study_program_II.toml``)::
     path = ["loads[0].moment.pulse.amplitude", "loads[1].moment.pulse.amplitude"]
     factor = [1.0, -1.0]                 # optional, one per path: value × factor is written
     values = [0.3e-3, 0.6e-3]            # grid, list; random: low, high, log = false
-    [derived.lateral_step]               # a named derived quantity (elastoslide.derived)
+    [derived.lateral_step]               # a named derived quantity (elastoslide.studies.derived)
     quantity = "com_step_per_period"
     period = "loads[0].moment.period"
 """

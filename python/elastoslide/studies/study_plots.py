@@ -1,7 +1,7 @@
 """Figures of a design study, from its table: for one varied parameter a line plot of
 each output; for two varied on a grid a heat map of each output with the failed points
 marked; otherwise a scatter matrix of the parameters and outputs. Built like
-:mod:`elastoslide.plots` (Agg canvas, no pyplot)."""
+:mod:`elastoslide.output.plots` (Agg canvas, no pyplot)."""
 
 from __future__ import annotations
 

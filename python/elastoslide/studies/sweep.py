@@ -10,7 +10,7 @@ A study directory holds:
   parameters, outputs, ``status`` ("ok"; "failed": the run failed, ``error`` says how;
   "lost": the task never finished, its worker died too often, run again on resume),
   ``error``, ``wall_seconds``, ``cpu_seconds``, ``worker``;
-- the figures (:mod:`elastoslide.study_plots`) and ``summary.json`` (totals);
+- the figures (:mod:`elastoslide.studies.study_plots`) and ``summary.json`` (totals);
 - ``runs/run_<index>.h5``: each run's Results, with ``save_results``.
 """
 
@@ -58,7 +58,7 @@ def run_study(study: Study, out, client=None, scheduler: str | None = None, work
         Or connect to the scheduler at this address.
     workers : int, optional
         Or start a local cluster of this many single-threaded worker processes (default:
-        one per core); see :func:`elastoslide.distributed.dask_client`.
+        one per core); see :func:`elastoslide.studies.distributed.dask_client`.
     retries : int
         How many times a task whose worker died is started again.
     progress : bool
