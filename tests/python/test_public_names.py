@@ -1,12 +1,16 @@
 """The public names of ``elastoslide`` (``es.*``): the curated names of ``__all__`` and every
 module path the package had, with the names each module defined, import as the kind of
 object they were. The lists are those of the package as it was before it was grouped by
-area (issue 26); a name that leaves them is a change of the API, not of its layout."""
+area (issue 26); a name that leaves them is a change of the API, not of its layout. Each
+former module path is the module of its area now (one module, two names), and the API
+reference documents every name of ``__all__``."""
 
 import importlib
 import inspect
+import re
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -118,3 +122,26 @@ def test_modules_are_attributes_after_import():
             f"for name in {ATTRIBUTES!r}:\n"
             f"    assert getattr(es, name) is importlib.import_module('elastoslide.' + name), name\n")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_former_paths_are_the_modules_of_the_areas():
+    from elastoslide._former_paths import FORMER_PATHS
+
+    assert sorted(FORMER_PATHS) == sorted(path.rpartition(".")[2] for path in MODULES
+                                          if path not in ("elastoslide.cli", "elastoslide.config",
+                                                          "elastoslide.config_paths", "elastoslide.control"))
+    for former, now in FORMER_PATHS.items():
+        module = importlib.import_module(f"elastoslide.{now}")
+        assert importlib.import_module(f"elastoslide.{former}") is module  # one module, two names
+        assert module.__name__ == module.__spec__.name == f"elastoslide.{now}"
+    with pytest.raises(ModuleNotFoundError):
+        importlib.import_module("elastoslide.no_such_module")
+    with pytest.raises(AttributeError):
+        es.no_such_name
+
+
+def test_api_reference_documents_every_name():
+    # docs/api.md documents es.* under those names, area by area.
+    text = (Path(__file__).resolve().parents[2] / "docs" / "api.md").read_text()
+    documented = set(re.findall(r"^\.\. auto\w+:: elastoslide\.(\w+)$", text, flags=re.M))
+    assert set(es.__all__) <= documented
