@@ -6,8 +6,8 @@ multi-start of gradient optimizers stepping together, is one call of
 :func:`evaluate_population`::
 
     import cma
-    from elastoslide.distributed import dask_client
-    from elastoslide.population import ConfigProblem, evaluate_population
+    from elastoslide.studies.distributed import dask_client
+    from elastoslide.studies.population import ConfigProblem, evaluate_population
 
     problem = ConfigProblem(study, "lateral_step_per_period")   # θ = the study's parameters
     strategy = cma.CMAEvolutionStrategy(x0, sigma0, {"seed": 1})
@@ -116,13 +116,13 @@ def evaluate_population(problem, thetas, client=None, gradient: bool = False, re
     thetas : array_like, shape (P, n)
         The population.
     client : distributed.Client, optional
-        Evaluate on this cluster (see :func:`elastoslide.distributed.dask_client`);
+        Evaluate on this cluster (see :func:`elastoslide.studies.distributed.dask_client`);
         None: one after the other in this process.
     gradient : bool
         Also return the gradients.
     retries : int
         Re-runs of a task that raised (a task whose worker died is started again by the
-        scheduler, see :func:`elastoslide.distributed.dask_client`).
+        scheduler, see :func:`elastoslide.studies.distributed.dask_client`).
     progress : bool
         Show a progress bar (on a cluster).
 

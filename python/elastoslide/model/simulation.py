@@ -8,12 +8,12 @@ import signal
 
 import numpy as np
 
-from . import _core
+from .. import _core
 from .arguments import real, word
 from .floor import RoughPlane
 from .loads import ActiveMoment, NodalForce, Torque
 from .mesh import HexMesh
-from .results import Results
+from ..output.results import Results
 from .specification import NothingToResume, check_resume, specification
 
 # The package's run options; every default is the core's (cpp/elastoslide/model/simulation.hpp).
@@ -179,10 +179,10 @@ class Simulation:
             checkpoint's time); outputs continue on the same grid. The file's stored
             specification must equal this simulation's (same body, element, clamp,
             material, loads, gravity, floor and integrator), else
-            :class:`~elastoslide.specification.CheckpointMismatch` names what differs.
+            :class:`~elastoslide.model.specification.CheckpointMismatch` names what differs.
             A `t_end` not after the checkpoint's time (the time of the file's last output,
             to within the core's landing tolerance 1e-12 max(1, t)) is refused, always,
-            with :class:`~elastoslide.specification.NothingToResume`.
+            with :class:`~elastoslide.model.specification.NothingToResume`.
         adaptive : bool
             False: fixed steps of `dt` (for Δt studies), without error control.
         newton_tolerance : float
@@ -262,7 +262,7 @@ class Simulation:
         snapshots = [sim.snapshot_at(start)]
         writer = None
         if out is not None:
-            from .results import ResultsWriter
+            from ..output.results import ResultsWriter
 
             writer = ResultsWriter(out, mesh.nodes, mesh.elements, sim.contact_nodes, spec)
             writer.append(snapshots[0])
