@@ -28,6 +28,8 @@ public:
   /// The contact points of the floor's face set of model's mesh on its plane, under gravity
   /// g [m/s²]. The model holds u_Y = 0 on them for bilateral contact (floor_preload.hpp).
   FloorContact(const Model& model, FloorSpec floor, Scalar gravity);
+  FloorContact(const FloorContact&) = delete;  // its unilateral normals refer to its zone
+  FloorContact& operator=(const FloorContact&) = delete;
 
   const RoughPlane& plane() const { return plane_; }
   const std::string& face_set() const { return face_set_; }
