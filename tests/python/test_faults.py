@@ -223,6 +223,26 @@ def test_inverted_elements_stop_the_run_with_a_solver_error(tmp_path):
     assert es.Results.load(tmp_path / "run.h5").time.tolist() == kept.time.tolist()
 
 
+def test_a_run_that_stalls_on_the_tipping_floor_stops_within_seconds_keeping_the_results():
+    # The anisotropic snake preset on unilateral contact (the bench's W9: mu_lat = 2 > B/(2H)
+    # tips the sections onto their edges): from about t = 0.02 s Newton fails on a third of
+    # the step attempts while the accepted steps use a ten-thousandth of their error
+    # allowance. The run stops as stalled (time/stall_watch.hpp) near t = 0.026 s instead of
+    # crawling at 1e-6 s steps (it took 300 s for 0.08 s), naming the rule's counts.
+    from elastoslide.cli import PRESETS
+    from elastoslide.config import load_config
+
+    cfg = load_config(PRESETS / "snake_anisotropic.toml")
+    floor = es.RoughPlane(forward=1.0, backward=1.5, lateral=2.0, contact="unilateral")
+    body = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(40, 2, 2))
+    with pytest.raises(es.SolverError, match=r"the run stalls at t = \S+ s: \d+ of the last 100 step attempts "
+                                             r"failed to converge") as info:
+        es.Simulation(body, cfg.material, floor, cfg.loads).run(t_end=0.1, output_interval=0.01)
+    assert 0.01 < info.value.time < 0.05
+    kept = info.value.results
+    assert kept.state == "failed" and kept.time[-1] >= 0.01
+
+
 @pytest.mark.parametrize("callable_, fragment", [
     (lambda t: 1 / 0 if t > 0.0025 else 0.0, "the program callable raised"),
     (lambda t: NAN if t > 0.0025 else 0.0, "the program callable returned nan"),

@@ -160,6 +160,7 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   initial_ = energy_;
   timings_ = RunTimings{};  // the account starts with the run
   controller_ = StepController(options_.steps);
+  stall_ = StallWatch{};
   if (options_.steps.adaptive && options_.steps.first_step == 0) controller_.set_next(first_step());
 }
 
@@ -272,26 +273,39 @@ void Simulation::step_until(Scalar t_end, bool over, Scalar end) {
         // The friction field's samples for the next step; throws before the state moves.
         if (contact_) contact_->sample_field(x_, step_loads_, time_ + h);
         accept(step_loads_);
+        stall_.accepted(h, ratio);
         time_ += h;
         steps_.push_back({time_, h, report.iterations, report.factorizations, ratio, rejections});
         rejections = 0;
         if (step_callback_) step_callback_();
         continue;
       }
+      stall_.rejected(h);
       ++rejections;
       continue;
     }
+    stall_.failed(h);
     ++rejections;
-    if (!controller_.failed(h)) {
+    const bool cut = controller_.failed(h);
+    if (!cut || stall_.stalled()) {
       timings_.total_seconds += seconds_since(start);
       std::string cause = report.failure;
       if (report.inadmissible && inverted_element_ >= 0)
         cause = "element " + std::to_string(inverted_element_) + " inverts (det F <= 0): " + cause;
       const std::string cycling = contact_ ? contact_->cycling() : "";
       if (!cycling.empty()) cause += "; " + cycling;
-      throw SolverError("no step from t = " + six_digits(time_) + " s converged: the step was cut " +
-                            std::to_string(rejections) + " times from " + six_digits(first_try) +
-                            " s to below dt_min = " + six_digits(options_.steps.dt_min) + " s; last cause: " + cause,
+      if (!cut)
+        throw SolverError("no step from t = " + six_digits(time_) + " s converged: the step was cut " +
+                              std::to_string(rejections) + " times from " + six_digits(first_try) +
+                              " s to below dt_min = " + six_digits(options_.steps.dt_min) + " s; last cause: " + cause,
+                          time_, report.residual_norms);
+      const StallWatch::Summary s = stall_.summary();
+      throw SolverError("the run stalls at t = " + six_digits(time_) + " s: " + std::to_string(s.failures) + " of the last " +
+                            std::to_string(StallWatch::window) +
+                            " step attempts failed to converge while the accepted ones, of " + six_digits(s.smallest) +
+                            " to " + six_digits(s.largest) + " s, used a median " + six_digits(s.median_error_ratio) +
+                            " of their error allowance (the steps are limited by Newton, not by their error); "
+                            "last cause: " + cause,
                         time_, report.residual_norms);
     }
   }

@@ -28,6 +28,7 @@
 #include "elastoslide/solver/linear_solver.hpp"
 #include "elastoslide/solver/newton.hpp"
 #include "elastoslide/time/integrator.hpp"
+#include "elastoslide/time/stall_watch.hpp"
 #include "elastoslide/time/step_controller.hpp"
 
 namespace elastoslide {
@@ -162,8 +163,9 @@ public:
 
   /// Steps until t = t_end exactly, each step sized by the step controller. Throws
   /// SolverError (naming the time, the cuts and the cause: the element that inverted, or
-  /// Newton's failure, with its residual history) when the step falls below dt_min; the
-  /// state stays at the last accepted step.
+  /// Newton's failure, with its residual history, and the contact points that cycle) when
+  /// the step falls below dt_min or the run stalls (stall_watch.hpp); the state stays at
+  /// the last accepted step.
   void advance(Scalar t_end);
   /// Steps until t is reached or passed, the steps sized by the controller alone (they
   /// still end on the loads' kinks, and on `end`, never passed: the run's end), so that
@@ -275,6 +277,7 @@ private:
   std::unique_ptr<LinearSolver> solver_;
 
   StepController controller_;
+  StallWatch stall_;  // the last step attempts, for a run that stalls
   Scalar size_ = 0;  // the body's largest extent [m]: the error tolerance's length
   Scalar time_ = 0;
   VecX u_, v_, a_;

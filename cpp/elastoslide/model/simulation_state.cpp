@@ -40,6 +40,7 @@ void Simulation::restore(const SimulationState& s) {
   factored_ = p;
   time_ = s.time;
   controller_.set_next(s.step_size);
+  stall_ = StallWatch{};
   rotation_angle_ = s.rotation;
   u_ = s.u;
   v_ = s.v;
