@@ -16,6 +16,9 @@ foreach(line IN LISTS lines)
     set(symbol "${CMAKE_MATCH_1}")
     if(symbol MATCHES "elastoslide_(eigen_|hex8_kernels_)?${ID}")
       math(EXPR own "${own} + 1")
+    elseif(symbol MATCHES "^DW\\.ref\\.")
+      # The unwinder's pointer to the C++ personality routine (DW.ref.__gxx_personality_v0),
+      # emitted where exceptions may pass (the -O1 sanitizer build): data, no code of any ISA.
     else()
       string(APPEND foreign "\n  ${symbol}")
     endif()
