@@ -33,8 +33,9 @@ struct WorkloadRun {
   double peak_rss_mib = 0;        // the process's peak resident memory during the run
 };
 
-/// A workload run longer than this is stopped and reported as not completed (the tipping
-/// floor W9 would otherwise hold the bench for hours) [s].
+/// A workload run longer than this is stopped and reported as not completed, should a run
+/// crawl without stalling (stall_watch.hpp stops the tipping floor W9, which held the bench
+/// for hours before) [s].
 constexpr double workload_wall_budget = 300;
 
 /// Runs `w` with `options`, sampling the CoM and the rotation every sample_interval.
