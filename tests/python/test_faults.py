@@ -42,6 +42,8 @@ BAD_INPUTS = {
     "type: material constant": (lambda: es.StVenantKirchhoff(young="x", poisson=0.3, density=1e3), ValueError,
                                 "young must be a number, got 'x'"),
     "type: force shape": (lambda: es.NodalForce("head", [1.0, 2.0]), ValueError, "force must be three"),
+    "infinite: nodal force nodes": (lambda: es.NodalForce([INF], [0.0, 0.0, 1.0]), ValueError, "nodes must be a node set name or node ids"),
+    "type: nodal force nodes": (lambda: es.NodalForce([0.5], [0.0, 0.0, 1.0]), ValueError, "nodes must be a node set name or node ids"),
     "type: initial_velocity shape": (lambda: es.Simulation(BODY, SVK).run(t_end=1e-3, initial_velocity=np.zeros(4)),
                                      ValueError, "initial_velocity must have shape"),
     "type: initial_displacement shape": (lambda: es.Simulation(BODY, SVK).run(

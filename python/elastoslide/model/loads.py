@@ -102,6 +102,13 @@ class NodalForce:
             f = np.zeros(0)
         if f.shape != (3,) or not np.all(np.isfinite(f)):
             raise ValueError(f"force must be three finite numbers [N], got {force!r}")
+        if not isinstance(nodes, str):
+            try:
+                ids = np.asarray(nodes, dtype=float).ravel()
+            except (TypeError, ValueError):
+                ids = np.array([np.nan])
+            if ids.size == 0 or not np.all(np.isfinite(ids) & (ids >= 0) & (ids == np.round(ids))):
+                raise ValueError(f"nodes must be a node set name or node ids (integers >= 0), got {nodes!r}")
         self.nodes, self.force, self.program = nodes, f, as_program(factor, "factor")
         self.source = factor  # as given: a run's specification names a callable by it
 
