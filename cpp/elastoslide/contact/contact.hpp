@@ -62,7 +62,7 @@ public:
                           Scalar tangent_scale, Scalar velocity_scale, bool symmetric, VecX* friction) = 0;
   /// C of each point at the last add_forces() (its 2×2 block; zone()'s order).
   virtual const std::vector<Mat2>& damping() const = 0;
-  /// out = C dv at the last add_forces() (out's other entries untouched).
+  /// out += C dv at the last add_forces(), on the contact points' equations.
   virtual void add_damping_times(const VecX& dv, VecX& out) const = 0;
   /// InputError if step sensitivities (Simulation::step_jacobian) cannot differentiate it.
   virtual void require_differentiable() const = 0;

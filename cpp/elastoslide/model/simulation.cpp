@@ -24,11 +24,7 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
       bilateral ? held_on_floor(mesh, floor->face_set, loads_.clamped) : loads_.clamped;
   model_ = std::make_unique<Model>(std::move(mesh), std::move(material), technology, held, loads_.couples,
                                    loads_.nodal_loads, loads_.active_moments);
-  if (floor) {
-    auto on_floor = std::make_unique<FloorContact>(*model_, std::move(*floor), loads_.gravity);
-    floor_ = on_floor.get();
-    contact_ = std::move(on_floor);
-  }
+  if (floor) contact_ = std::make_unique<FloorContact>(*model_, std::move(*floor), loads_.gravity);
   if (loads_.clamped.empty()) rotation_ = PlaneRotation(model_->mesh(), model_->dofs());
   mass_ = model_->assembler().pattern();
   model_->assemble_mass(mass_);
@@ -123,8 +119,8 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   if (displacement) {
     require(displacement->rows() == n, "the initial displacement must have one row per node");
     u0 = *displacement;
-  } else if (floor_ && loads_.gravity > 0) {
-    u0 = floor_preload(*model_, *floor_, loads_.clamped, loads_at(0), options_.linear_solver);
+  } else if (const auto* floor = dynamic_cast<const FloorContact*>(contact_.get()); floor && loads_.gravity > 0) {
+    u0 = floor_preload(*model_, *floor, loads_.clamped, loads_at(0), options_.linear_solver);
   }
   const NodeArray v0 = velocity ? *velocity : NodeArray::Zero(n, 3);
   require(v0.rows() == n, "the initial velocity must have one row per node");

@@ -270,7 +270,6 @@ private:
   /// (empty for a clamped body, which cannot spin).
   PlaneRotation rotation_;
   std::unique_ptr<Contact> contact_;        // null without a floor
-  const FloorContact* floor_ = nullptr;     // contact_ as the floor (its static preload)
   DynamicLoads loads_;
   SimulationOptions options_;
   SparseMatrix mass_, tangent_;
