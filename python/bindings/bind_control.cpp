@@ -64,7 +64,7 @@ void define_control(py::module_& m) {
                        const std::vector<std::pair<Index, SharedBasis>>& couple_controls,
                        const std::vector<std::pair<Index, std::shared_ptr<TimeProgram>>>& wave_controls,
                        const std::vector<std::tuple<std::string, Scalar, Vec3, Scalar>>& objective, Scalar t_end,
-                       const RunOptions& options) {
+                       const RunOptions& options, std::vector<ObstacleSpec> obstacles) {
              DynamicLoads loads = make_dynamic_loads(std::move(couples), couple_programs, nodal_loads, nodal_programs,
                                                      std::move(active_moments), gravity, clamped);
              std::vector<CoupleControl> cc;
@@ -77,12 +77,14 @@ void define_control(py::module_& m) {
              return std::make_unique<ControlProblem>(mesh, to_material(material), parse_element_technology(element),
                                                      make_floor(plane, "bottom"), std::move(loads),
                                                      ControlledLoads(std::move(cc), std::move(wc)),
-                                                     Objective(std::move(terms)), t_end, options.options);
+                                                     Objective(std::move(terms)), t_end, options.options,
+                                                     std::move(obstacles));
            }),
            py::kw_only(), py::arg("mesh"), py::arg("material"), py::arg("element"), py::arg("floor"),
            py::arg("couples"), py::arg("couple_programs"), py::arg("nodal_loads"), py::arg("nodal_programs"),
            py::arg("active_moments"), py::arg("gravity"), py::arg("clamped"), py::arg("couple_controls"), py::arg("wave_controls"), py::arg("objective"), py::arg("t_end"),
-           py::arg("options"), py::call_guard<py::gil_scoped_release>())
+           py::arg("options"), py::arg("obstacles") = std::vector<ObstacleSpec>{},
+           py::call_guard<py::gil_scoped_release>())
       .def_property_readonly("size", &ControlProblem::size)
       .def_property_readonly("initial_displacement", &ControlProblem::initial_displacement,
                              "The start's displacement (N, 3): the equilibrium under the weight, controlled loads zero.")

@@ -88,6 +88,17 @@ py::dict snapshot_dict(const Snapshot& s) {
   d["friction_dissipation"] = s.energy.friction_dissipation;
   d["numerical"] = s.energy.numerical;
   d["active_work"] = s.energy.active_work;
+  py::list obstacles;
+  for (const ObstacleSnapshot& o : s.obstacles) {
+    py::dict e;
+    e["nodes"] = o.nodes;
+    e["gap"] = o.gap;
+    e["normal_force"] = o.normal_force;
+    e["force"] = o.force;
+    e["contact_state"] = o.contact_state;
+    obstacles.append(e);
+  }
+  d["obstacles"] = obstacles;
   return d;
 }
 
@@ -200,11 +211,13 @@ void define_simulation(py::module_& m) {
                        const std::vector<std::pair<std::vector<Index>, Vec3>>& nodal_loads,
                        std::vector<std::shared_ptr<TimeProgram>> nodal_programs,
                        std::vector<ActiveMoment> active_moments, Scalar gravity,
-                       const std::vector<std::pair<Index, int>>& clamped, const RunOptions& options) {
+                       const std::vector<std::pair<Index, int>>& clamped, const RunOptions& options,
+                       std::vector<ObstacleSpec> obstacles) {
              DynamicLoads loads = make_dynamic_loads(std::move(couples), couple_programs, nodal_loads, nodal_programs,
                                                      std::move(active_moments), gravity, clamped);
              return std::make_unique<Simulation>(mesh, to_material(material), parse_element_technology(element),
-                                                 make_floor(plane, contact_set), std::move(loads), options.options);
+                                                 make_floor(plane, contact_set), std::move(loads), options.options,
+                                                 std::move(obstacles));
            }),
            py::kw_only(), py::arg("mesh"), py::arg("material"), py::arg("element"), py::arg("floor"),
            py::arg("contact_set") = "bottom", py::arg("couples") = std::vector<SectionCouple>{},
@@ -212,7 +225,8 @@ void define_simulation(py::module_& m) {
            py::arg("nodal_loads") = std::vector<std::pair<std::vector<Index>, Vec3>>{},
            py::arg("nodal_programs") = std::vector<std::shared_ptr<TimeProgram>>{},
            py::arg("active_moments") = std::vector<ActiveMoment>{}, py::arg("gravity") = 0.0,
-           py::arg("clamped") = std::vector<std::pair<Index, int>>{}, py::arg("options") = RunOptions{})
+           py::arg("clamped") = std::vector<std::pair<Index, int>>{}, py::arg("options") = RunOptions{},
+           py::arg("obstacles") = std::vector<ObstacleSpec>{})
       .def(
           "initialize",
           [](Simulation& sim, const py::object& displacement, const py::object& velocity) {

@@ -13,6 +13,7 @@ void define_material(py::module_& m);
 void define_loads(py::module_& m);
 void define_model(py::module_& m);
 void define_solver(py::module_& m);
+void define_obstacles(py::module_& m);
 void define_simulation(py::module_& m);
 void define_time(py::module_& m);
 void define_control(py::module_& m);
@@ -42,6 +43,7 @@ PYBIND11_MODULE(_core, m) {
   elastoslide::bindings::define_loads(m);
   elastoslide::bindings::define_model(m);
   elastoslide::bindings::define_solver(m);
+  elastoslide::bindings::define_obstacles(m);
   elastoslide::bindings::define_simulation(m);
   elastoslide::bindings::define_time(m);
   elastoslide::bindings::define_control(m);

@@ -5,7 +5,8 @@
 /// next (normal forces, friction samples), what a checkpoint holds of it, its outputs per
 /// contact point, and its events for the step control (the points that change state within
 /// Newton). Simulation orchestrates; the rough plane, bilateral or unilateral
-/// (floor_contact.hpp), implements it, and so will obstacles.
+/// (floor_contact.hpp), and the obstacles (obstacle_contact.hpp) implement it, each with
+/// its own outputs.
 ///
 /// Displacements come as the full N×3 field (u), velocities and forces on the free DOFs.
 
@@ -38,16 +39,13 @@ struct ContactTangentPoint {
   std::vector<Scalar> normal;  ///< the friction's N_a then
   std::vector<Vec2> drag;      ///< the friction iterates' drags λ_a then [N] (empty: none)
   std::vector<FrictionCoefficients> field_coefficients;  ///< the friction field's samples then (empty: none)
+  std::vector<Vec3> direction;  ///< an obstacle's lagged contact normals then (empty: none)
 };
 
 class Contact {
 public:
   virtual ~Contact() = default;
 
-  /// The contact points: nodes, lumped areas, axis stencils.
-  virtual const ContactZone& zone() const = 0;
-  /// Free equations of each point's (X, Z) components (−1: held), zone()'s order.
-  virtual const std::vector<std::array<Index, 2>>& equations() const = 0;
   /// Why the consistent tangent is non-symmetric (null: it is symmetric).
   virtual const char* unsymmetric_tangent() const = 0;
 
@@ -57,11 +55,9 @@ public:
   /// contact), at the full displacement u and free velocity v to `residual`, and if
   /// `tangent`, tangent_scale (K_C + velocity_scale C) to it, C = −∂f_C/∂v. `symmetric`:
   /// the tangent takes the symmetric part of the contact terms (symmetric_damping.hpp).
-  /// `friction`, if given (zeroed by the caller), receives f_C.
+  /// `friction`, if given (zeroed by the caller), receives f_C: each contact adds its own.
   virtual void add_forces(const NodeArray& u, const VecX& v, VecX& residual, SparseMatrix* tangent,
                           Scalar tangent_scale, Scalar velocity_scale, bool symmetric, VecX* friction) = 0;
-  /// C of each point at the last add_forces() (its 2×2 block; zone()'s order).
-  virtual const std::vector<Mat2>& damping() const = 0;
   /// out += C dv at the last add_forces(), on the contact points' equations.
   virtual void add_damping_times(const VecX& dv, VecX& out) const = 0;
   /// InputError if step sensitivities (Simulation::step_jacobian) cannot differentiate it.
@@ -87,8 +83,8 @@ public:
   /// message (contact_state_changes.hpp); empty if none.
   virtual std::string cycling() const = 0;
 
-  /// Sets `friction` to the law's f_C at velocity v, at the places of u and the normal
-  /// forces of the last add_forces(), and moves the forces G by the change.
+  /// Sets its part of `friction` to the law's f_C at velocity v, at the places of u and the
+  /// normal forces of the last add_forces(), and moves the forces G by the change.
   virtual void replace_friction(const NodeArray& u, const VecX& v, VecX& friction, VecX& forces) = 0;
 
   // The state.
@@ -104,27 +100,10 @@ public:
   /// changed. Returns the work of the normal forces over the step [J].
   virtual Scalar accept(const VecX& u_start, const VecX& u_end, const NodeArray& u, const VecX& v, const VecX& a,
                         const LoadState& loads, VecX& friction, VecX& forces) = 0;
-  /// The normal forces the state's outputs report, into `out` (zone()'s order).
-  virtual void normal_forces(std::vector<Scalar>& out) const = 0;
-
-  /// Bilateral contact's normal force from the constraint's reactions ("reaction" mode):
-  /// back to the weight shares; the reactions at (u, a); or the given ones (a checkpoint's).
-  virtual bool uses_reactions() const = 0;
-  virtual void reset_reactions() = 0;
-  virtual void update_reactions(const VecX& u, const VecX& a, const LoadState& loads) = 0;
-  virtual void set_reactions(const std::vector<Scalar>& normal) = 0;
-  /// The normal forces of the last add_forces() (a checkpoint's force_normal).
-  virtual const std::vector<Scalar>& evaluated_normals() const = 0;
-
   /// What the tangent evaluated last depends on, and its restoration (the drags then stay
   /// on until end_step(), with the step matrix's mass scale).
   virtual void tangent_point(ContactTangentPoint& point) const = 0;
   virtual void restore_tangent_point(const ContactTangentPoint& point, Scalar mass_scale) = 0;
-
-  /// The contact points' outputs at the full displacement u, free velocity v, friction f_C
-  /// and normal forces N_a.
-  virtual void outputs(const NodeArray& u, const VecX& v, const VecX& friction, const std::vector<Scalar>& normal,
-                       ContactSnapshot& out) const = 0;
 };
 
 }  // namespace elastoslide

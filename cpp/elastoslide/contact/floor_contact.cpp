@@ -84,6 +84,7 @@ void FloorContact::add_forces(const NodeArray& u, const VecX& v, VecX& residual,
   const std::vector<Scalar>& normal = friction_normals();
   last_normal_ = normal;
   damping_.resize(zone_.nodes().size());
+  forces_.resize(zone_.nodes().size());
   const bool body_frame = plane_.body_frame();
   for (std::size_t c = 0; c < zone_.nodes().size(); ++c) {
     const Index node = zone_.nodes()[c];
@@ -113,13 +114,14 @@ void FloorContact::add_forces(const NodeArray& u, const VecX& v, VecX& residual,
       fr = friction_at(plane_, coefficients(c, at), normal[c], vc, body_frame ? axis(u, c) : Vec2(0, 1));
     }
     damping_[c] = fr.damping;
+    forces_[c] = fr.force;
     // The isotropic law's damping is symmetric positive semi-definite already.
     const Mat2 damping = symmetric && tangent && body_frame ? positive_symmetric_part(fr.damping) : fr.damping;
     const auto& eq = equations_[c];
     for (int i = 0; i < 2; ++i) {
       if (eq[i] < 0) continue;
       residual[eq[i]] -= fr.force[i];
-      if (friction) (*friction)[eq[i]] = fr.force[i];
+      if (friction) (*friction)[eq[i]] += fr.force[i];
       if (!tangent) continue;
       for (int j = 0; j < 2; ++j)
         if (eq[j] >= 0) tangent->valuePtr()[slots_[c][2 * i + j]] += tangent_scale * velocity_scale * damping(i, j);
@@ -181,11 +183,13 @@ void FloorContact::replace_friction(const NodeArray& u, const VecX& v, VecX& fri
   for (std::size_t c = 0; c < equations_.size(); ++c) {
     const ContactPointFriction fr = friction_at(plane_, coefficients(c, place(u, c)), last_normal_[c], velocity(v, c),
                                                 body_frame ? axis(u, c) : Vec2(0, 1));
+    const Vec2 change = fr.force - forces_[c];  // obstacles may push the same nodes
+    forces_[c] = fr.force;
     const auto& eq = equations_[c];
     for (int i = 0; i < 2; ++i) {
       if (eq[i] < 0) continue;
-      forces[eq[i]] += friction[eq[i]] - fr.force[i];
-      friction[eq[i]] = fr.force[i];
+      forces[eq[i]] -= change[i];
+      friction[eq[i]] += change[i];
     }
   }
 }

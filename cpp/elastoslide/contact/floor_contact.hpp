@@ -36,13 +36,16 @@ public:
   /// Unilateral contact's normal forces (null for bilateral contact).
   const UnilateralNormals* unilateral() const { return unilateral_ ? &*unilateral_ : nullptr; }
 
-  const ContactZone& zone() const override { return zone_; }
-  const std::vector<std::array<Index, 2>>& equations() const override { return equations_; }
+  /// The contact points: nodes, lumped areas, axis stencils.
+  const ContactZone& zone() const { return zone_; }
+  /// Free equations of each point's (X, Z) components (−1: held), zone()'s order.
+  const std::vector<std::array<Index, 2>>& equations() const { return equations_; }
   const char* unsymmetric_tangent() const override;
 
   void add_forces(const NodeArray& u, const VecX& v, VecX& residual, SparseMatrix* tangent, Scalar tangent_scale,
                   Scalar velocity_scale, bool symmetric, VecX* friction) override;
-  const std::vector<Mat2>& damping() const override { return damping_; }
+  /// C of each point at the last add_forces() (its 2×2 block; zone()'s order).
+  const std::vector<Mat2>& damping() const { return damping_; }
   void add_damping_times(const VecX& dv, VecX& out) const override;
   void require_differentiable() const override;
 
@@ -66,21 +69,27 @@ public:
   void sample_field(const VecX& u, const LoadState& loads, Scalar t) override;
   Scalar accept(const VecX& u_start, const VecX& u_end, const NodeArray& u, const VecX& v, const VecX& a,
                 const LoadState& loads, VecX& friction, VecX& forces) override;
-  void normal_forces(std::vector<Scalar>& out) const override;
+  /// The normal forces the state's outputs report, into `out` (zone()'s order).
+  void normal_forces(std::vector<Scalar>& out) const;
 
-  bool uses_reactions() const override {
+  /// Bilateral contact's normal force from the constraint's reactions ("reaction" mode):
+  /// back to the weight shares; the reactions at (u, a); or the given ones (a checkpoint's).
+  bool uses_reactions() const {
     return plane_.contact == ContactKind::bilateral && plane_.normal_pressure == NormalPressure::reaction;
   }
-  void reset_reactions() override { reaction_normal_ = weight_normal_; }
-  void update_reactions(const VecX& u, const VecX& a, const LoadState& loads) override;
-  void set_reactions(const std::vector<Scalar>& normal) override;
-  const std::vector<Scalar>& evaluated_normals() const override { return last_normal_; }
+  void reset_reactions() { reaction_normal_ = weight_normal_; }
+  void update_reactions(const VecX& u, const VecX& a, const LoadState& loads);
+  void set_reactions(const std::vector<Scalar>& normal);
+  /// The normal forces of the last add_forces() (a checkpoint's force_normal).
+  const std::vector<Scalar>& evaluated_normals() const { return last_normal_; }
 
   void tangent_point(ContactTangentPoint& point) const override;
   void restore_tangent_point(const ContactTangentPoint& point, Scalar mass_scale) override;
 
+  /// The contact points' outputs at the full displacement u, free velocity v, friction f_C
+  /// and normal forces N_a.
   void outputs(const NodeArray& u, const VecX& v, const VecX& friction, const std::vector<Scalar>& normal,
-               ContactSnapshot& out) const override;
+               ContactSnapshot& out) const;
 
 private:
   /// The N_a friction takes: unilateral contact's lagged ones, else the weight shares or
@@ -108,6 +117,7 @@ private:
   std::vector<Scalar> reaction_normal_;  // N_a in "reaction" mode, from the last accepted state
   std::vector<Scalar> last_normal_;      // N_a of the last add_forces()
   std::vector<Mat2> damping_;            // C per contact point at the last add_forces()
+  std::vector<Vec2> forces_;             // f_C per contact point at the last add_forces() or replace_friction()
   // Newton's friction iterates (friction_iterate.hpp), while iterating_: the fraction of
   // the correction an evaluation tries, the step matrix's mass scale, and per contact
   // point its tangent's diagonal at the last tangent evaluation (for the augmentation r).

@@ -89,11 +89,7 @@ void RoughPlane::set_field(std::shared_ptr<const FrictionField> field_) {
 
 ContactZone::ContactZone(const HexMesh& mesh, const std::vector<Face>& faces) {
   require(!faces.empty(), "the contact zone has no faces");
-  std::map<Index, Scalar> area;
-  for (const Face& f : faces)
-    integrate_face(mesh, f, [&](const auto& local, const auto& n, const Vec3&, Scalar da) {
-      for (int k = 0; k < 4; ++k) area[mesh.elements(f.element, local[k])] += n[k] * da;
-    });
+  const std::map<Index, Scalar> area = lumped_areas(mesh, faces);
   std::map<Index, std::map<Index, Scalar>> axis;  // node -> Σ_faces (area share · ∂N_m/∂Z) per node m
   static constexpr Scalar corner_s[4] = {-1, 1, 1, -1}, corner_t[4] = {-1, -1, 1, 1};
   for (const Face& f : faces) {

@@ -3,21 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "elastoslide/mesh/face_quadrature.hpp"
+#include "elastoslide/contact/penalty_stiffness.hpp"
 
 namespace elastoslide {
 
 UnilateralNormals::UnilateralNormals(const Model& model, const ContactZone& zone, const std::vector<Face>& faces,
                                      Scalar stiffness, Scalar weight)
     : model_(model), nodes_(zone.nodes()), share_(weight / zone.nodes().size()) {
-  // The default penalty: 100 E / h, h = √(area) of the smallest contact face (penalty_contact.hpp).
-  Scalar smallest = INFINITY;
-  for (const Face& f : faces) {
-    Scalar area = 0;
-    integrate_face(model.mesh(), f, [&](const auto&, const auto&, const Vec3&, Scalar da) { area += da; });
-    smallest = std::min(smallest, area);
-  }
-  const Scalar k = stiffness > 0 ? stiffness : 100 * constants_of(model.material()).young / std::sqrt(smallest);
+  const Scalar k = penalty_stiffness(model, faces, stiffness);
   for (std::size_t c = 0; c < nodes_.size(); ++c) {
     const Index eq_y = model.dofs().equation(nodes_[c], 1);
     equations_.push_back(eq_y);

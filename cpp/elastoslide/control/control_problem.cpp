@@ -11,8 +11,10 @@ namespace elastoslide {
 
 ControlProblem::ControlProblem(HexMesh mesh, Material material, ElementTechnology technology,
                                std::optional<FloorSpec> floor, DynamicLoads loads, ControlledLoads controls,
-                               Objective objective, Scalar t_end, SimulationOptions options)
+                               Objective objective, Scalar t_end, SimulationOptions options,
+                               std::vector<ObstacleSpec> obstacles)
     : mesh_(std::move(mesh)), material_(std::move(material)), technology_(technology), floor_(std::move(floor)),
+      obstacles_(std::move(obstacles)),
       loads_(std::move(loads)), controls_(std::move(controls)), objective_(std::move(objective)), t_end_(t_end),
       options_(options) {
   require(std::isfinite(t_end_) && t_end_ > 0, "the control problem's t_end must be finite and > 0 [s], got " +
@@ -20,7 +22,7 @@ ControlProblem::ControlProblem(HexMesh mesh, Material material, ElementTechnolog
   require(controls_.size() > 0, "the control problem needs at least one controlled load");
   options_.newton.residual_tolerance = std::min(options_.newton.residual_tolerance, newton_tolerance);
   // The start at rest does not depend on θ: the equilibrium with the controlled loads zero.
-  Simulation rest(mesh_, material_, technology_, floor_, controls_.at_rest(mesh_, loads_), options_);
+  Simulation rest(mesh_, material_, technology_, floor_, controls_.at_rest(mesh_, loads_), options_, obstacles_);
   rest.initialize(nullptr, nullptr);
   rest_ = rest.snapshot().displacement;
 }
@@ -42,7 +44,7 @@ ControlEvaluation ControlProblem::evaluate(const VecX& theta, bool gradient,
     options.steps.dt_max = 2 * largest;
   }
   const DynamicLoads applied = controls_.apply(mesh_, loads_, theta);
-  Simulation sim(mesh_, material_, technology_, floor_, applied, options);
+  Simulation sim(mesh_, material_, technology_, floor_, applied, options, obstacles_);
   sim.initialize(&rest_, nullptr);
   const Model& model = sim.model();
   const VecX u_start = sim.free_displacement();

@@ -39,7 +39,7 @@ public:
   /// tolerance is tightened to newton_tolerance.
   ControlProblem(HexMesh mesh, Material material, ElementTechnology technology, std::optional<FloorSpec> floor,
                  DynamicLoads loads, ControlledLoads controls, Objective objective, Scalar t_end,
-                 SimulationOptions options);
+                 SimulationOptions options, std::vector<ObstacleSpec> obstacles = {});
 
   Index size() const { return controls_.size(); }
   const ControlledLoads& controls() const { return controls_; }
@@ -60,6 +60,7 @@ private:
   Material material_;
   ElementTechnology technology_;
   std::optional<FloorSpec> floor_;
+  std::vector<ObstacleSpec> obstacles_;  // evaluated without gradients: they refuse step sensitivities
   DynamicLoads loads_;
   ControlledLoads controls_;
   Objective objective_;

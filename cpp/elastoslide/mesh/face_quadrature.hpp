@@ -4,6 +4,8 @@
 /// the bilinear face map from its 4 corners (ordered ccw seen from outside).
 
 #include <array>
+#include <map>
+#include <vector>
 
 #include "elastoslide/element/hex8.hpp"
 #include "elastoslide/mesh/hex_mesh.hpp"
@@ -32,6 +34,16 @@ void integrate_face(const HexMesh& mesh, const Face& face, Visit&& visit) {
     }
     visit(local, n, xq, xs.cross(xt).norm() * q[2]);
   }
+}
+
+/// Each node's lumped (nodal quadrature) area over `faces`, A_a = ∫ N_a dΓ [m²], by node id.
+inline std::map<Index, Scalar> lumped_areas(const HexMesh& mesh, const std::vector<Face>& faces) {
+  std::map<Index, Scalar> area;
+  for (const Face& f : faces)
+    integrate_face(mesh, f, [&](const auto& local, const auto& n, const Vec3&, Scalar da) {
+      for (int k = 0; k < 4; ++k) area[mesh.elements(f.element, local[k])] += n[k] * da;
+    });
+  return area;
 }
 
 }  // namespace elastoslide

@@ -10,7 +10,7 @@
 namespace elastoslide {
 
 Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology technology, std::optional<FloorSpec> floor,
-                       DynamicLoads loads, SimulationOptions options)
+                       DynamicLoads loads, SimulationOptions options, std::vector<ObstacleSpec> obstacles)
     : loads_(std::move(loads)), options_(options), controller_(options.steps) {
   require(loads_.couple_programs.size() == loads_.couples.size(), "each couple needs a time program");
   require(loads_.nodal_programs.size() == loads_.nodal_loads.size(), "each nodal load needs a time program");
@@ -24,7 +24,22 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
       bilateral ? held_on_floor(mesh, floor->face_set, loads_.clamped) : loads_.clamped;
   model_ = std::make_unique<Model>(std::move(mesh), std::move(material), technology, held, loads_.couples,
                                    loads_.nodal_loads, loads_.active_moments);
-  if (floor) contact_ = std::make_unique<FloorContact>(*model_, std::move(*floor), loads_.gravity);
+  if (floor) {
+    auto contact = std::make_unique<FloorContact>(*model_, std::move(*floor), loads_.gravity);
+    floor_ = contact.get();
+    contacts_.push_back(std::move(contact));
+  }
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    std::unique_ptr<ObstacleContact> contact;
+    try {
+      contact = std::make_unique<ObstacleContact>(*model_, std::move(obstacles[k]),
+                                                  model_->total_mass() * loads_.gravity);
+    } catch (const InputError& e) {
+      throw InputError("obstacle " + std::to_string(k) + ": " + e.what());
+    }
+    obstacles_.push_back(contact.get());
+    contacts_.push_back(std::move(contact));
+  }
   if (loads_.clamped.empty()) rotation_ = PlaneRotation(model_->mesh(), model_->dofs());
   mass_ = model_->assembler().pattern();
   model_->assemble_mass(mass_);
@@ -33,7 +48,9 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
   tangent_ = model_->assembler().pattern();
   // A contact with a non-symmetric consistent tangent (body-frame friction) keeps Newton's
   // matrix symmetric by the options' choice (symmetric_contact).
-  const char* unsymmetric = contact_ && !symmetric_contact_matrix() ? contact_->unsymmetric_tangent() : nullptr;
+  const char* unsymmetric = nullptr;
+  for (const auto& c : contacts_)
+    if (!unsymmetric && !symmetric_contact_matrix()) unsymmetric = c->unsymmetric_tangent();
   solver_ = make_linear_solver(unsymmetric ? unsymmetric_solver_kind(options_.linear_solver, unsymmetric)
                                            : options_.linear_solver);
   solver_->analyze(tangent_);
@@ -88,15 +105,15 @@ bool Simulation::evaluate(const VecX& u, const VecX& v, const LoadState& loads, 
     values *= tangent_scale;
   }
   if (friction_force) friction_force->setZero(u.size());
-  if (contact_)
-    contact_->add_forces(u_full_, v, residual, tangent, tangent_scale, velocity_scale, symmetric_contact_matrix(),
-                         friction_force);
+  for (const auto& c : contacts_)
+    c->add_forces(u_full_, v, residual, tangent, tangent_scale, velocity_scale, symmetric_contact_matrix(),
+                  friction_force);
   return true;
 }
 
 const std::vector<std::array<Index, 2>>& Simulation::contact_equations() const {
   static const std::vector<std::array<Index, 2>> none;
-  return contact_ ? contact_->equations() : none;
+  return floor_ ? floor_->equations() : none;
 }
 
 void Simulation::add_mass(SparseMatrix& tangent, Scalar scale) const {
@@ -119,8 +136,8 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   if (displacement) {
     require(displacement->rows() == n, "the initial displacement must have one row per node");
     u0 = *displacement;
-  } else if (const auto* floor = dynamic_cast<const FloorContact*>(contact_.get()); floor && loads_.gravity > 0) {
-    u0 = floor_preload(*model_, *floor, loads_.clamped, loads_at(0), options_.linear_solver);
+  } else if (floor_ && loads_.gravity > 0) {
+    u0 = floor_preload(*model_, *floor_, loads_.clamped, loads_at(0), options_.linear_solver);
   }
   const NodeArray v0 = velocity ? *velocity : NodeArray::Zero(n, 3);
   require(v0.rows() == n, "the initial velocity must have one row per node");
@@ -129,20 +146,20 @@ void Simulation::initialize(const NodeArray* displacement, const NodeArray* velo
   time_ = 0;
   rotation_angle_ = 0;
   factored_.step_size = 0;
-  if (contact_) contact_->reset_reactions();
+  if (floor_) floor_->reset_reactions();
   steps_.clear();
   u_ = model_->free_from_displacement(u0);
   v_ = model_->free_from_displacement(v0);
   const LoadState loads = loads_at(0);
-  if (contact_) contact_->set_state(u_, loads, 0);
+  for (const auto& c : contacts_) c->set_state(u_, loads, 0);
   if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the initial displacement inverts an element (det F <= 0)");
   factor_mass_and_set_acceleration();
-  if (contact_ && contact_->uses_reactions()) {
+  if (floor_ && floor_->uses_reactions()) {
     // Start from the weight shares (the reaction at rest), then settle the reaction of
     // the initial state, on which friction at v₀ and hence a₀ depend.
     for (int k = 0; k < 3; ++k) {
-      contact_->update_reactions(u_, a_, loads);
+      floor_->update_reactions(u_, a_, loads);
       evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_);
       factor_mass_and_set_acceleration();
     }
@@ -204,9 +221,9 @@ void Simulation::accept(const LoadState& loads) {
   std::swap(a_, acc_);
   std::swap(forces_, g_);
   std::swap(friction_, fric_);
-  // Unilateral contact: the floor's normal force is an external force of the body.
-  if (contact_)
-    energy_.external_work += contact_->accept(previous_.u, u_, u_full_, v_, a_, loads, friction_, forces_);
+  // Unilateral contact: the floor's and the obstacles' normal forces are external forces of the body.
+  for (const auto& c : contacts_)
+    energy_.external_work += c->accept(previous_.u, u_, u_full_, v_, a_, loads, friction_, forces_);
   f_ext_ = f_ext;
   work_.noalias() = mass_entries_ * v_;
   energy_.kinetic = 0.5 * v_.dot(work_);
@@ -267,7 +284,7 @@ void Simulation::step_until(Scalar t_end, bool over, Scalar end) {
                                                     model_->total_mass(), acceleration_change_, work_) / allowed;
       if (controller_.converged(h, ratio, planned)) {
         // The friction field's samples for the next step; throws before the state moves.
-        if (contact_) contact_->sample_field(x_, step_loads_, time_ + h);
+        for (const auto& c : contacts_) c->sample_field(x_, step_loads_, time_ + h);
         accept(step_loads_);
         stall_.accepted(h, ratio);
         time_ += h;
@@ -288,8 +305,8 @@ void Simulation::step_until(Scalar t_end, bool over, Scalar end) {
       std::string cause = report.failure;
       if (report.inadmissible && inverted_element_ >= 0)
         cause = "element " + std::to_string(inverted_element_) + " inverts (det F <= 0): " + cause;
-      const std::string cycling = contact_ ? contact_->cycling() : "";
-      if (!cycling.empty()) cause += "; " + cycling;
+      for (const auto& c : contacts_)
+        if (const std::string cycling = c->cycling(); !cycling.empty()) cause += "; " + cycling;
       if (!cut)
         throw SolverError("no step from t = " + six_digits(time_) + " s converged: the step was cut " +
                               std::to_string(rejections) + " times from " + six_digits(first_try) +
@@ -321,7 +338,7 @@ void Simulation::step_jacobian(SparseMatrix& jacobian, std::vector<Mat2>& dampin
   const IntegratorParameters& p = options_.integrator;
   require(p.scheme == TimeScheme::newmark, "step sensitivities need an integrator of the alpha family "
                                            "('bossak', 'hht' or 'trapezoidal')");
-  if (contact_) contact_->require_differentiable();
+  for (const auto& c : contacts_) c->require_differentiable();
   require(!steps_.empty(), "step_jacobian() needs an accepted step");
   const Scalar h = steps_.back().dt, w = 1 - p.alpha_f;
   if (jacobian.nonZeros() != model_->assembler().pattern().nonZeros()) jacobian = model_->assembler().pattern();
@@ -331,7 +348,7 @@ void Simulation::step_jacobian(SparseMatrix& jacobian, std::vector<Mat2>& dampin
   consistent_tangent_ = false;
   require(admissible, "the accepted state inverts an element");
   add_mass(jacobian, (1 - p.alpha_m) / (p.beta * h * h));
-  if (contact_) damping = contact_->damping();
+  if (floor_) damping = floor_->damping();
   else damping.clear();
 }
 

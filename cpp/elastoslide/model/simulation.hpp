@@ -2,9 +2,9 @@
 /// @file simulation.hpp
 /// Implicit dynamics of the body on the rough plane: the semi-discrete equation (2.7)
 ///   M a + f_int(u) = f_ext(u, t) + f_C(v),
-/// f_C the contact's forces (contact.hpp: the floor's regularized Coulomb friction, with
-/// u_Y = 0 on the contact face or the normal forces of unilateral contact;
-/// floor_contact.hpp), integrated by the schemes of integrator.hpp with adaptive steps.
+/// f_C the contacts' forces (contact.hpp: the floor's regularized Coulomb friction, with
+/// u_Y = 0 on the contact face or the normal forces of unilateral contact,
+/// floor_contact.hpp; the obstacles' penalty and friction, obstacle_contact.hpp), integrated by the schemes of integrator.hpp with adaptive steps.
 /// The run starts at rest in static equilibrium under the body's weight (when it lies
 /// on a floor under gravity), or from a given displacement and velocity.
 ///
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "elastoslide/contact/floor_contact.hpp"
+#include "elastoslide/contact/obstacle_contact.hpp"
 #include "elastoslide/loads/time_program.hpp"
 #include "elastoslide/model/model.hpp"
 #include "elastoslide/model/plane_rotation.hpp"
@@ -87,9 +88,10 @@ struct Energies {
   Scalar kinetic = 0, strain = 0, external_work = 0, friction_dissipation = 0, numerical = 0, active_work = 0;
 };
 
-/// The state at one instant, with the quantities derived from it (the contact points'
-/// outputs those of ContactSnapshot).
+/// The state at one instant, with the quantities derived from it (the floor's contact
+/// points' outputs those of ContactSnapshot).
 struct Snapshot : ContactSnapshot {
+  std::vector<ObstacleSnapshot> obstacles;  ///< each obstacle's contact points' outputs, in the run's order
   Scalar time = 0;
   NodeArray displacement, velocity;  ///< N×3 [m], [m/s]
   Vec3 com, com_velocity;            ///< centre of mass [m], its velocity [m/s]
@@ -108,7 +110,8 @@ struct TangentPoint {
   Scalar load_time = 0;  ///< the loads' time [s]
   Scalar tangent_scale = 1, velocity_scale = 0, mass_scale = 0;  ///< s (K + c C) + m M
   VecX u, v;             ///< free DOFs
-  ContactTangentPoint contact;  ///< what the contact terms depended on then
+  ContactTangentPoint contact;  ///< what the floor's contact terms depended on then
+  std::vector<ContactTangentPoint> obstacles;  ///< what each obstacle's did (empty: the state's)
 };
 
 /// The solved state the last step started from, kept for output within the step
@@ -150,8 +153,9 @@ struct StepRecord {
 
 class Simulation {
 public:
+  /// InputError for a bad obstacle (obstacle_contact.hpp), naming it by its place in the list.
   Simulation(HexMesh mesh, Material material, ElementTechnology technology, std::optional<FloorSpec> floor,
-             DynamicLoads loads, SimulationOptions options);
+             DynamicLoads loads, SimulationOptions options, std::vector<ObstacleSpec> obstacles = {});
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -200,8 +204,10 @@ public:
   /// Wall time and counts of assembly, factorization and solve over all advance() calls.
   const RunTimings& timings() const { return timings_; }
   const Model& model() const { return *model_; }
-  /// Contact points (null without a floor).
-  const ContactZone* contact() const { return contact_ ? &contact_->zone() : nullptr; }
+  /// The floor's contact points (null without a floor).
+  const ContactZone* contact() const { return floor_ ? &floor_->zone() : nullptr; }
+  /// The obstacles' contacts, in the run's order.
+  const std::vector<const ObstacleContact*>& obstacles() const { return obstacles_; }
 
   /// The state to continue from (see restore()).
   SimulationState state() const;
@@ -269,7 +275,11 @@ private:
   /// The body's rotation about Y, by which a reused factor is turned with a spinning body
   /// (empty for a clamped body, which cannot spin).
   PlaneRotation rotation_;
-  std::unique_ptr<Contact> contact_;        // null without a floor
+  // Every contact, the floor's first: the step's calls go to each; the floor's reactions,
+  // outputs and sensitivities to it, the obstacles' outputs to them.
+  std::vector<std::unique_ptr<Contact>> contacts_;
+  FloorContact* floor_ = nullptr;  // null without a floor
+  std::vector<const ObstacleContact*> obstacles_;
   DynamicLoads loads_;
   SimulationOptions options_;
   SparseMatrix mass_, tangent_;
@@ -305,6 +315,7 @@ private:
   NewtonWorkspace newton_work_;
   NewtonReport report_;
   bool consistent_tangent_ = false;  // step_jacobian(): the exact tangent whatever the options
+  std::vector<bool> iterated_;  // a step's contacts that iterated their friction
   std::vector<Scalar> earlier_norms_;  // a step's residual norms before an update of the friction's normal forces
   Index inverted_element_ = -1;      // the element that made the last inadmissible evaluation so
   std::function<void()> step_callback_;  // set_step_callback()

@@ -11,7 +11,7 @@ namespace elastoslide {
 SimulationState Simulation::state() const {
   static const std::vector<Scalar> none;
   return {time_, controller_.next(), rotation_angle_, u_, v_, a_, drift_, energy_, initial_,
-          contact_ ? contact_->evaluated_normals() : none,
+          floor_ ? floor_->evaluated_normals() : none,
           forces_, friction_, factored_, previous_};
 }
 
@@ -27,12 +27,17 @@ void Simulation::restore(const SimulationState& s) {
             "the checkpoint's factored tangent point is malformed");
     // Factor the tangent the run held, with what its contact terms depended on then (the
     // normal forces of "reaction" mode are set from the state below).
-    if (contact_) contact_->restore_tangent_point(p.contact, p.mass_scale);
+    if (floor_) floor_->restore_tangent_point(p.contact, p.mass_scale);
     else require(p.contact.drag.empty(), "the checkpoint's friction iterates are malformed");
+    require(p.obstacles.empty() || p.obstacles.size() == obstacles_.size(),
+            "the checkpoint's factored tangent point is for " + std::to_string(p.obstacles.size()) +
+                " obstacles, the run has " + std::to_string(obstacles_.size()));
+    for (std::size_t k = 0; k < p.obstacles.size(); ++k)
+      contacts_[k + (floor_ ? 1 : 0)]->restore_tangent_point(p.obstacles[k], p.mass_scale);
     VecX residual;
     const bool admissible = evaluate(p.u, p.v, loads_at(p.load_time), residual, &tangent_, p.tangent_scale,
                                      p.velocity_scale, nullptr);
-    if (contact_) contact_->end_step();
+    for (const auto& c : contacts_) c->end_step();
     require(admissible, "the checkpoint's factored tangent point inverts an element");
     add_mass(tangent_, p.mass_scale);
     solver_->factorize(tangent_);
@@ -48,12 +53,12 @@ void Simulation::restore(const SimulationState& s) {
   drift_ = s.drift;
   steps_.clear();
   const LoadState loads = loads_at(time_);
-  const bool reaction = contact_ && contact_->uses_reactions();
+  const bool reaction = floor_ && floor_->uses_reactions();
   if (reaction) {
-    if (s.force_normal.empty()) contact_->update_reactions(u_, a_, loads);  // without them: the state's own
-    else contact_->set_reactions(s.force_normal);
+    if (s.force_normal.empty()) floor_->update_reactions(u_, a_, loads);  // without them: the state's own
+    else floor_->set_reactions(s.force_normal);
   }
-  if (contact_) contact_->set_state(u_, loads, time_);  // the state's samples and normal forces: functions of it
+  for (const auto& c : contacts_) c->set_state(u_, loads, time_);  // the state's samples and normal forces: functions of it
   if (!evaluate(u_, v_, loads, forces_, nullptr, 1, 0, &friction_))
     throw InputError("the checkpoint's displacement inverts an element");
   // The evaluation above is still needed (admissibility, N_a, the contact damping); the
@@ -64,7 +69,7 @@ void Simulation::restore(const SimulationState& s) {
     forces_ = s.forces;
     friction_ = s.friction;
   }
-  if (reaction) contact_->update_reactions(u_, a_, loads);  // for the next step, as accept() does
+  if (reaction) floor_->update_reactions(u_, a_, loads);  // for the next step, as accept() does
   f_ext_ = model_->external_forces(model_->displacement_from_free(u_, loads), loads);
   f_active_ = model_->active_forces(model_->displacement_from_free(u_, loads), loads);
   energy_ = s.energy;
@@ -72,7 +77,7 @@ void Simulation::restore(const SimulationState& s) {
   const StepStart& q = s.previous;
   if (q.u.size() > 0) {
     require(q.u.size() == n && q.v.size() == n && q.friction.size() == n &&
-                q.normal.size() == (contact_ ? contact_->zone().nodes().size() : 0) && std::isfinite(q.time) &&
+                q.normal.size() == (floor_ ? floor_->zone().nodes().size() : 0) && std::isfinite(q.time) &&
                 q.time < s.time && q.u.allFinite() && q.v.allFinite() && q.friction.allFinite(),
             "the checkpoint's step start is malformed");
   }
@@ -81,7 +86,7 @@ void Simulation::restore(const SimulationState& s) {
 }
 
 void Simulation::state_normals(std::vector<Scalar>& out) const {
-  if (contact_) contact_->normal_forces(out);
+  if (floor_) floor_->normal_forces(out);
   else out.clear();
 }
 
@@ -139,7 +144,9 @@ Snapshot Simulation::snapshot_of(Scalar time, const VecX& u, const VecX& v, cons
   for (Index a = 0; a < x.rows(); ++a) s.angular_momentum += (x.row(a).transpose() - s.com).cross(p.row(a).transpose());
   s.energy = energy;
   s.rotation = rotation;
-  if (contact_) contact_->outputs(s.displacement, v, friction, normal, s);
+  if (floor_) floor_->outputs(s.displacement, v, friction, normal, s);
+  s.obstacles.resize(obstacles_.size());
+  for (std::size_t k = 0; k < obstacles_.size(); ++k) obstacles_[k]->outputs(s.displacement, v, s.obstacles[k]);
   return s;
 }
 

@@ -57,16 +57,16 @@ struct Simulation::NewmarkSystem {
   }
   // The friction forces as Newton's own iterates (friction_iterate.hpp).
   void step_fraction(Scalar alpha) {
-    if (sim.contact_) sim.contact_->set_iterate_fraction(alpha);
+    for (const auto& c : sim.contacts_) c->set_iterate_fraction(alpha);
   }
   void accept_iterate() {
-    if (sim.contact_) sim.contact_->accept_iterate();
+    for (const auto& c : sim.contacts_) c->accept_iterate();
   }
   void save_iterate() {
-    if (sim.contact_) sim.contact_->save_iterate();
+    for (const auto& c : sim.contacts_) c->save_iterate();
   }
   void restore_iterate() {
-    if (sim.contact_) sim.contact_->restore_iterate();
+    for (const auto& c : sim.contacts_) c->restore_iterate();
   }
   void to_factor_frame(VecX& r) const { sim.rotation_.rotate(r, -theta); }
   void from_factor_frame(VecX& dx) const { sim.rotation_.rotate(dx, theta); }
@@ -80,7 +80,9 @@ struct Simulation::NewmarkSystem {
     p.mass_scale = mass_scale;
     p.u = u;
     p.v = v;
-    if (sim.contact_) sim.contact_->tangent_point(p.contact);
+    if (sim.floor_) sim.floor_->tangent_point(p.contact);
+    p.obstacles.resize(sim.obstacles_.size());
+    for (std::size_t k = 0; k < p.obstacles.size(); ++k) sim.obstacles_[k]->tangent_point(p.obstacles[k]);
   }
 };
 
@@ -105,15 +107,19 @@ bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
   const Scalar held = factored_.step_size;
   const bool reusable = held > 0 && std::abs(held * held / (h * h) - 1) <= options_.newton.reuse_contraction;
   inverted_element_ = -1;
-  if (contact_)
-    contact_->start_step(friction_, midpoint ? 0.5 * system.cm : (1 - p.alpha_m) * system.cm,
-                         options_.friction_iterates);
+  for (const auto& c : contacts_)
+    c->start_step(friction_, midpoint ? 0.5 * system.cm : (1 - p.alpha_m) * system.cm, options_.friction_iterates);
   newton_solve(system, x_, tangent_, *solver_, reference, options_.newton, reusable, report, newton_work_);
   // Unilateral contact: solve again under the normal forces of the solution until they stay
   // (IPC's lagged updates), so that the step's friction is the implicit one's and its
   // error is the step control's. Each update continues from the last solution with the
   // factor it holds.
-  for (int update = 0; report.converged && update < 4 && contact_ && contact_->update_lagged(); ++update) {
+  const auto update_lagged = [&] {
+    bool moved = false;
+    for (const auto& c : contacts_) moved = c->update_lagged() || moved;  // each moves its own
+    return moved;
+  };
+  for (int update = 0; report.converged && update < 4 && update_lagged(); ++update) {
     const int iterations = report.iterations, factorizations = report.factorizations;
     const double factoring = report.factorization_seconds, solving = report.solve_seconds;
     earlier_norms_ = report.residual_norms;
@@ -124,15 +130,16 @@ bool Simulation::newmark_step(Scalar h, NewtonReport& report) {
     report.solve_seconds += solving;
     report.residual_norms.insert(report.residual_norms.begin(), earlier_norms_.begin(), earlier_norms_.end());
   }
-  const bool iterated = contact_ && contact_->end_step();
+  std::vector<bool>& iterated = iterated_;  // per contact: whether it iterated its friction
+  iterated.assign(contacts_.size(), false);
+  for (std::size_t k = 0; k < contacts_.size(); ++k) iterated[k] = contacts_[k]->end_step();
   if (report.factorizations > 0) std::swap(factored_, evaluated_);
   if (!report.converged) return false;
   system.kinematics(x_);
-  if (iterated && !midpoint) {
-    // The step-end state carries the law's own friction at its velocity (within Newton's
-    // tolerance of the iterates'), as a state restored from a checkpoint does.
-    contact_->replace_friction(u_full_, vel_, fric_, g_);  // u_full_: Newton's last evaluation, at x_
-  }
+  // The step-end state carries the law's own friction at its velocity (within Newton's
+  // tolerance of the iterates'), as a state restored from a checkpoint does.
+  for (std::size_t k = 0; k < contacts_.size() && !midpoint; ++k)
+    if (iterated[k]) contacts_[k]->replace_friction(u_full_, vel_, fric_, g_);  // u_full_: Newton's last evaluation, at x_
   // The midpoint rule's Newton saw the midpoint: evaluate the step-end state once.
   if (midpoint && !evaluate(x_, vel_, step_loads_, g_, nullptr, 1, 0, &fric_)) {
     report.failure = "the step-end state inverts an element";
@@ -165,7 +172,7 @@ bool Simulation::incremental_step(Scalar h, NewtonReport& report) {
   const VecX acc0 = -cm * h * vn - (0.5 / p.beta - 1) * an;
   const VecX dv0 = h * ((1 - p.gamma) * an + p.gamma * acc0);
   VecX c_dv0 = VecX::Zero(un.size());
-  if (contact_) contact_->add_damping_times(dv0, c_dv0);
+  for (const auto& c : contacts_) c->add_damping_times(dv0, c_dv0);
   const VecX residual = mass_ * acc0 + ghat + c_dv0;
   VecX du(un.size());
   const auto start = Clock::now();
