@@ -50,6 +50,7 @@ DESCRIPTIONS = {
         "run": "the run's options (table `[run]`)",
         "output": "the figures and files of a run directory (table `[output]`)",
         "loads": "the loads, one `[[loads]]` table each",
+        "obstacles": "rigid obstacles besides the floor, one `[[obstacles]]` table each",
     },
     "body": {
         "length": "length `l` along Z [m]",
@@ -105,6 +106,36 @@ DESCRIPTIONS = {
         "magnify": "displacement magnification of the figures",
         "vtk": "write the ParaView series `vtk/`",
         "gif": "write the animated top view `top_view.gif`",
+    },
+    "obstacles": {
+        "type": '`"incline"`, `"half_space"`, `"peg"`, `"box"` or `"terrain"`',
+        "mu": "friction coefficient μ between obstacle and body (0: frictionless)",
+        "epsilon": "regularization speed ε [m/s] of its friction",
+        "law": '`"paper"` or `"smooth"` (as the floor\'s)',
+        "contact_stiffness": "penalty stiffness k [Pa/m]; 0 takes the default 100 E/h",
+        "face_set": "the body's face set that may touch it",
+    },
+    "incline": {
+        "angle": "slope θ [rad] rising along +Z, in (−π/2, π/2)",
+        "point": "`[X, Y, Z]`: a point of its surface [m]",
+    },
+    "half_space": {
+        "point": "`[X, Y, Z]`: a point of its surface [m]",
+        "normal": "`[nx, ny, nz]`: its outward normal (normalized)",
+    },
+    "peg": {
+        "x": "X of its axis [m]",
+        "z": "Z of its axis [m]",
+        "radius": "its radius [m]",
+    },
+    "box": {
+        "lower": "`[X, Y, Z]`: its lower corner [m]",
+        "upper": "`[X, Y, Z]`: its upper corner [m]",
+    },
+    "terrain": {
+        "x": "grid coordinates in X [m], increasing",
+        "z": "grid coordinates in Z [m], increasing",
+        "heights": "heights [m], one list per `z`, each with one per `x`",
     },
     "loads": {
         "type": '`"end_torque"`, `"section_torque"`, `"nodal_force"` or `"active_moment"`',
@@ -254,6 +285,11 @@ def tables() -> list[Table]:
     ]
     for kind, schema in config.LOADS.items():
         out.append(make(f"config-load-{kind}", f'`[[loads]]` `type = "{kind}"`', "", schema, d[kind]))
+    out.append(make("config-obstacles", "`[[obstacles]]`", "Every obstacle takes these keys, then those of its "
+                    "type (below).", config.OBSTACLE_FRICTION, d["obstacles"],
+                    extra=[("type", "a string", "required")]))
+    for kind, (_, schema) in config.OBSTACLES.items():
+        out.append(make(f"config-obstacle-{kind}", f'`[[obstacles]]` `type = "{kind}"`', "", schema, d[kind]))
     out.append(Table("config-program", "program tables",
                      "A `moment` or `factor` is a number (constant) or a table with a `type`:",
                      [("type", "a string", "required", d["program"]["type"])]))

@@ -32,6 +32,7 @@ from .model import programs
 from .model.floor import RoughPlane
 from .model.loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
 from .model.mesh import Beam, HexMesh
+from .model.obstacles import Box, HalfSpace, Incline, Peg, Terrain
 from .model.simulation import Simulation
 from .model.specification import CheckpointMismatch, NothingToResume
 from .model.statics import StaticResult, solve_static
@@ -44,14 +45,18 @@ from .control.optimizers import optimize
 __all__ = [
     "ActiveMoment",
     "Beam",
+    "Box",
     "CheckpointMismatch",
     "ControlProblem",
     "EndTorque",
+    "HalfSpace",
     "HexMesh",
+    "Incline",
     "NeoHookean",
     "NodalForce",
     "NothingToResume",
     "Parameter",
+    "Peg",
     "Results",
     "RoughPlane",
     "SectionTorque",
@@ -60,6 +65,7 @@ __all__ = [
     "StVenantKirchhoff",
     "StaticResult",
     "Study",
+    "Terrain",
     "build_info",
     "load_study",
     "optimize",

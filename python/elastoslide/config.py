@@ -16,6 +16,8 @@ Layout (see ``examples/*.toml``)::
     [output]    snapshot_times, magnify, vtk, gif
     [[loads]]   type = "end_torque" | "section_torque" | "nodal_force" | "active_moment",
                 label, and the load's own keys
+    [[obstacles]] type = "incline" | "half_space" | "peg" | "box" | "terrain", the shape's
+                keys, and mu, epsilon, law, contact_stiffness, face_set
 
 A program is a number (constant) or a table with ``type`` = "constant", "piecewise_linear",
 "trapezoid", "pulse_train", "sine", "sum" or "scaled"; an active moment's ``moment`` may
@@ -34,6 +36,7 @@ from ._core import NeoHookean, StVenantKirchhoff
 from .model.floor import RoughPlane
 from .model.loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
 from .model.mesh import Beam
+from .model.obstacles import Box, HalfSpace, Incline, Peg, Terrain
 from .model.simulation import DEFAULTS, Simulation
 
 try:
@@ -56,7 +59,8 @@ NUMBER, TEXT, FLAG, TABLE, ANY = "a number", "a string", "true or false", "a tab
 REQUIRED = object()
 SCHEMA = {
     "": {"title": (TEXT, ""), "body": (TABLE, REQUIRED), "material": (TABLE, REQUIRED), "floor": (TABLE, None),
-         "run": (TABLE, REQUIRED), "output": (TABLE, {}), "loads": ("a list of tables", [])},
+         "run": (TABLE, REQUIRED), "output": (TABLE, {}), "loads": ("a list of tables", []),
+         "obstacles": ("a list of tables", [])},
     "body": {"length": (NUMBER, REQUIRED), "width": (NUMBER, REQUIRED), "height": (NUMBER, REQUIRED),
              "divisions": ("a list of three integers", REQUIRED)},
     "material": {"model": (TEXT, "st_venant_kirchhoff"), "young": (NUMBER, REQUIRED),
@@ -91,6 +95,18 @@ PROGRAMS = {
 }
 WAVE = {"amplitude": (NUMBER, REQUIRED), "period": (NUMBER, REQUIRED), "wavelength": (NUMBER, REQUIRED),
         "phase": (NUMBER, 0.0), "envelope": (ANY, 1.0)}
+# [[obstacles]]: type -> the shape's keys; every obstacle also takes OBSTACLE_FRICTION's.
+OBSTACLES = {
+    "incline": (Incline, {"angle": (NUMBER, REQUIRED), "point": ("a list of three numbers", [0.0, 0.0, 0.0])}),
+    "half_space": (HalfSpace, {"point": ("a list of three numbers", [0.0, 0.0, 0.0]),
+                               "normal": ("a list of three numbers", REQUIRED)}),
+    "peg": (Peg, {"x": (NUMBER, REQUIRED), "z": (NUMBER, REQUIRED), "radius": (NUMBER, REQUIRED)}),
+    "box": (Box, {"lower": ("a list of three numbers", REQUIRED), "upper": ("a list of three numbers", REQUIRED)}),
+    "terrain": (Terrain, {"x": ("a list of numbers", REQUIRED), "z": ("a list of numbers", REQUIRED),
+                          "heights": ("a list of lists of numbers (one per z)", REQUIRED)}),
+}
+OBSTACLE_FRICTION = {"mu": (NUMBER, 0.0), "epsilon": (NUMBER, 1e-4), "law": (TEXT, "paper"),
+                     "contact_stiffness": (NUMBER, 0.0), "face_set": (TEXT, "bottom")}
 MATERIALS = {"st_venant_kirchhoff": StVenantKirchhoff, "neo_hookean": NeoHookean}
 
 
@@ -108,9 +124,11 @@ class Config:
     run: dict
     output: dict
     source: dict = field(repr=False, default_factory=dict)
+    obstacles: list = field(default_factory=list)
 
     def simulation_object(self) -> Simulation:
-        return Simulation(self.body, self.material, self.floor, self.loads, **self.simulation)
+        return Simulation(self.body, self.material, self.floor, self.loads, **self.simulation,
+                          obstacles=self.obstacles)
 
     def run_simulation(self, progress: bool = False, out=None):
         """Run the configured simulation (the run options of ``[run]``), as ``elastoslide run`` does.
@@ -179,6 +197,9 @@ def parse_config(data: dict, source: str = "config") -> Config:
         load, label = make_load(entry, f"{where}loads[{k}]")
         loads.append(load)
         labels.append(label)
+    if not isinstance(top["obstacles"], list):
+        raise ConfigError(f"{where}obstacles must be a list of tables ([[obstacles]]), got {top['obstacles']!r}")
+    obstacles = [make_obstacle(entry, f"{where}obstacles[{k}]") for k, entry in enumerate(top["obstacles"])]
     config = Config(
         title=top["title"],
         body=guarded(lambda: Beam(body["length"], body["width"], body["height"], tuple(divisions)), f"{where}body"),
@@ -187,9 +208,20 @@ def parse_config(data: dict, source: str = "config") -> Config:
         floor=floor, loads=loads, labels=labels,
         simulation={key: run[key] for key in ("gravity", "element", "integrator", "alpha", "rho_infinity")},
         run={key: run[key] for key in ("t_end", "tolerance", "dt", "adaptive", "output_interval")},
-        output=output, source=data)
+        output=output, source=data, obstacles=obstacles)
     guarded(config.simulation_object, source)  # the loads' sections and sets, the integrator: against the body
     return config
+
+
+def make_obstacle(entry, where: str):
+    """An obstacle from its ``[[obstacles]]`` table (ConfigError naming the key)."""
+    if not isinstance(entry, dict) or entry.get("type") not in OBSTACLES:
+        kind = entry.get("type") if isinstance(entry, dict) else entry
+        raise ConfigError(f"{where}.type must be one of {sorted(OBSTACLES)}, got {kind!r}")
+    make, shape = OBSTACLES[entry["type"]]
+    friction = checked({k: v for k, v in entry.items() if k in OBSTACLE_FRICTION}, OBSTACLE_FRICTION, where)
+    keys = checked({k: v for k, v in entry.items() if k != "type" and k not in OBSTACLE_FRICTION}, shape, where)
+    return guarded(lambda: make(**keys, **friction), where)
 
 
 def checked(table, schema: dict, where: str) -> dict:

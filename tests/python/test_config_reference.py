@@ -115,6 +115,18 @@ PROGRAM_EXAMPLES = {"constant": {"value": 1e-3}, "piecewise_linear": {"times": [
 LOAD_EXAMPLES = {"end_torque": {"end": "head", "moment": 1e-3}, "section_torque": {"z": 0.05, "moment": 1e-3},
                  "nodal_force": {"nodes": "head", "force": [0.0, 0.0, 1e-3]}, "active_moment": {"moment": 1e-3}}
 
+OBSTACLE_EXAMPLES = {"incline": {"angle": 0.1}, "half_space": {"normal": [0.0, 1.0, 0.0]},
+                     "peg": {"x": 0.1, "z": 0.05, "radius": 0.01}, "box": {"lower": [1, 0, 0], "upper": [2, 1, 1]},
+                     "terrain": {"x": [0, 1], "z": [0, 1], "heights": [[0, 0], [0, 0]]}}
+
+
+def with_obstacle(obstacle):
+    def edit(data):
+        data["obstacles"] = [dict(obstacle, **{UNKNOWN: 1})]
+
+    return edit
+
+
 # The page's heading of each table -> how to ask its parser for the keys it accepts; `also`:
 # keys the page lists that the parser takes before the table's own check (type, label, quantity).
 PROBES = {
@@ -128,6 +140,8 @@ PROBES = {
     "`[output]`": (run, RUN, put("output")),
     **{f'`[[loads]]` `type = "{k}"`': (run, RUN, with_load(dict(v, type=k))) for k, v in LOAD_EXAMPLES.items()},
     **{f'program `type = "{k}"`': (run, RUN, with_moment(dict(v, type=k))) for k, v in PROGRAM_EXAMPLES.items()},
+    **{f'`[[obstacles]]` `type = "{k}"`': (run, RUN, with_obstacle(dict(v, type=k)))
+       for k, v in OBSTACLE_EXAMPLES.items()},
     'program `type = "travelling_wave"`': (run, RUN, lambda d: d.update(loads=[{"type": "active_moment", "moment": {
         "type": "travelling_wave", "amplitude": 1e-3, "period": 0.5, "wavelength": 0.1, UNKNOWN: 1}}])),
     "`[control]`": (problem, PROBLEM, put("control")),
@@ -144,7 +158,8 @@ PROBES = {
        for k in ("com_step_per_period", "mean_com_speed")},
 }
 # Tables of keys the parsers take before any table check: listed, not probed.
-DISPATCH = {"`[[loads]]`": {"type", "label"}, "program tables": {"type"}, "`[derived.NAME]`": {"quantity"}}
+DISPATCH = {"`[[loads]]`": {"type", "label"},
+            "`[[obstacles]]`": {"type", "mu", "epsilon", "law", "contact_stiffness", "face_set"}, "program tables": {"type"}, "`[derived.NAME]`": {"quantity"}}
 
 
 @pytest.fixture(scope="module")

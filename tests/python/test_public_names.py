@@ -18,9 +18,9 @@ import elastoslide as es
 
 # es.*: elastoslide.__all__, and the version.
 TOP = {
-    "class": "ActiveMoment Beam CheckpointMismatch ControlProblem EndTorque HexMesh NeoHookean NodalForce "
-             "NothingToResume Parameter Results RoughPlane SectionTorque Simulation SolverError StVenantKirchhoff "
-             "StaticResult Study",
+    "class": "ActiveMoment Beam Box CheckpointMismatch ControlProblem EndTorque HalfSpace HexMesh Incline "
+             "NeoHookean NodalForce NothingToResume Parameter Peg Results RoughPlane SectionTorque Simulation "
+             "SolverError StVenantKirchhoff StaticResult Study Terrain",
     "function": "build_info load_study optimize solve_static",
     "module": "programs",
     "value": "__version__",

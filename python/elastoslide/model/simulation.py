@@ -11,6 +11,7 @@ import numpy as np
 from .. import _core
 from .arguments import real, word
 from .floor import RoughPlane
+from .obstacles import Obstacle
 from .loads import ActiveMoment, NodalForce, Torque
 from .mesh import HexMesh
 from ..output.results import Results
@@ -65,7 +66,7 @@ class Simulation:
     body : Beam or HexMesh
     material : StVenantKirchhoff or NeoHookean
     floor : RoughPlane or None
-        None: a free, floating body (no contact, no friction).
+        None: a free, floating body (no contact, no friction), unless it has obstacles.
     loads : sequence of EndTorque, SectionTorque, NodalForce or ActiveMoment
         Magnitudes as numbers (constant), time programs or callables.
     gravity : float
@@ -89,11 +90,16 @@ class Simulation:
     rho_infinity : float
         Bossak's spectral radius at infinite frequency, in [0, 1] (used with
         ``integrator="bossak"``).
+    obstacles : sequence of HalfSpace, Incline, Peg, Box or Terrain
+        Rigid obstacles of the world besides the floor, each with its friction and the
+        face set of the body that touches it. None may hold a node of the body at t = 0
+        (ValueError naming the obstacle and the node). Step sensitivities (gradients of
+        a control problem) are refused with obstacles; gradient-free optimizers run.
     """
 
     def __init__(self, body: HexMesh, material, floor=None, loads=(), gravity: float = 9.81,
                  element: str = "stabilized", clamp=None, integrator: str = DEFAULTS.integrator,
-                 alpha: float = DEFAULTS.alpha, rho_infinity: float = DEFAULTS.rho_infinity):
+                 alpha: float = DEFAULTS.alpha, rho_infinity: float = DEFAULTS.rho_infinity, obstacles=()):
         if not isinstance(body, HexMesh):
             raise ValueError(f"body must be an elastoslide Beam or HexMesh, got {type(body).__name__}")
         if floor is not None and not isinstance(floor, RoughPlane):
@@ -106,6 +112,15 @@ class Simulation:
                 raise ValueError(f"loads must be EndTorque, SectionTorque, NodalForce or ActiveMoment, got {load!r}")
         if not (isinstance(gravity, (int, float)) and math.isfinite(gravity) and gravity >= 0):
             raise ValueError(f"gravity must be a finite number >= 0 [m/s²], got {gravity!r}")
+        self.obstacles = list(obstacles) if not isinstance(obstacles, Obstacle) else [obstacles]
+        for obstacle in self.obstacles:
+            if not isinstance(obstacle, Obstacle):
+                raise ValueError(f"obstacles must be elastoslide HalfSpace, Incline, Peg, Box or Terrain, got {obstacle!r}")
+        for k, obstacle in enumerate(self.obstacles):
+            try:
+                _core.require_obstacle_fits(body._mesh, obstacle._spec)
+            except ValueError as error:
+                raise ValueError(f"obstacle {k}: {error}") from None
         self.body, self.material, self.floor = body, material, floor
         self.gravity, self.element, self.clamp = float(gravity), word(element, "element"), clamp
         self.integrator, self.alpha = word(integrator, "integrator"), real(alpha, "alpha")
@@ -136,7 +151,7 @@ class Simulation:
             couple_programs=[load.program for load in torques],
             nodal_loads=[(f._node_ids(mesh), f.force) for f in forces], nodal_programs=[f.program for f in forces],
             active_moments=[load._active(mesh) for load in self.loads if isinstance(load, ActiveMoment)],
-            gravity=self.gravity, clamped=clamped)
+            gravity=self.gravity, clamped=clamped, obstacles=[o._spec for o in self.obstacles])
 
     def run(self, t_end: float, dt: float | None = None, tolerance: float = DEFAULTS.tolerance,
             output_interval: float | None = None, initial_velocity=None, initial_displacement=None,

@@ -95,6 +95,15 @@ def _floor(floor) -> dict:
     return out
 
 
+def _world(floor, obstacles):
+    """The floor's part, with the obstacles when there are any (without them its text is
+    that of the releases before them)."""
+    out = None if floor is None else _floor(floor)
+    if obstacles:
+        out = dict(out or {}, obstacles=[repr(o) for o in obstacles])
+    return out
+
+
 def specification(simulation) -> dict:
     """Part name -> canonical JSON text of that part of `simulation`'s specification."""
     mesh = simulation.body
@@ -109,7 +118,7 @@ def specification(simulation) -> dict:
         "material": {"law": type(material).__name__, "young": material.young, "poisson": material.poisson,
                      "density": material.density},
         "loads": {"gravity": simulation.gravity, "loads": [_load(load, mesh) for load in simulation.loads]},
-        "floor": None if floor is None else _floor(floor),
+        "floor": _world(floor, simulation.obstacles),
         "integrator": {"integrator": simulation.integrator,
                        "alpha": simulation.alpha if simulation.integrator == "hht" else None,
                        "rho_infinity": simulation.rho_infinity if simulation.integrator == "bossak" else None},

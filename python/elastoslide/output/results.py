@@ -41,6 +41,9 @@ _SERIES = {
 # The contact outputs of layout 4, and what a file of an earlier layout reads as.
 _CONTACT_SERIES = {"normal_pressure": np.nan, "gap": np.nan, "contact_state": -1}
 
+# Per-output arrays of each obstacle's contact points: dataset obstacles/<k>/<name> -> trailing shape given C_k.
+_OBSTACLE_SERIES = {"gap": (), "normal_force": (), "force": (3,), "contact_state": ()}
+
 # Per-step records: HDF5 dataset steps/<name> (the core's step_records key) -> Results attribute, dtype.
 STEP_FIELDS = {
     "time": ("step_time", float),
@@ -133,6 +136,18 @@ class ResultsWriter:
             d = f[f"energy/{key}"]
             d.resize((k + 1,))
             d[k] = snapshot[key]
+        for j, contact in enumerate(snapshot.get("obstacles", ())):
+            group = f.require_group(f"obstacles/{j}")
+            if "nodes" not in group:  # the first output: the obstacle's contact points
+                group["nodes"] = np.asarray(contact["nodes"], dtype=np.int64)
+                for name, tail in _OBSTACLE_SERIES.items():
+                    shape = (len(contact["nodes"]),) + tail
+                    group.create_dataset(name, shape=(0,) + shape, maxshape=(None,) + shape, dtype=_dtype(name),
+                                         chunks=(1,) + shape)
+            for name in _OBSTACLE_SERIES:
+                d = group[name]
+                d.resize((k + 1,) + d.shape[1:])
+                d[k] = np.asarray(contact[name], dtype=_dtype(name)).reshape(d.shape[1:])
         f.flush()
 
     def close(self, steps: dict, state: str, message: str = "") -> None:
@@ -162,6 +177,32 @@ def _open(path):
         return h5py.File(path, "r")
     except OSError as error:
         raise ValueError(f"{path}: cannot be read as an HDF5 results file ({error})") from None
+
+
+@dataclass
+class ObstacleContacts:
+    """One obstacle's contact points over a run (T output times, C of its points).
+
+    Attributes
+    ----------
+    nodes : (C,) ndarray
+        Node ids of the points (the nodes of the obstacle's face set).
+    gap : (T, C) ndarray
+        Distance of each point to the obstacle's surface [m] (< 0: penetrating, by the
+        penalty's t_n / k where it presses).
+    normal_force : (T, C) ndarray
+        Magnitude of the obstacle's normal force on each point [N].
+    force : (T, C, 3) ndarray
+        The obstacle's whole force on each point, normal and friction (X, Y, Z) [N].
+    contact_state : (T, C) ndarray of int8
+        0 open, 1 stick, 2 slip (``CONTACT_STATES``).
+    """
+
+    nodes: np.ndarray
+    gap: np.ndarray
+    normal_force: np.ndarray
+    force: np.ndarray
+    contact_state: np.ndarray
 
 
 @dataclass
@@ -197,6 +238,8 @@ class Results:
         0 open (off the plane), 1 stick (sliding below the regularization's knee: the
         viscous drag below the Coulomb bound), 2 slip (at the bound); see
         ``CONTACT_STATES``. NaN / −1 in files of layouts before 4.
+    obstacles : list of ObstacleContacts
+        Each obstacle's contact points, in the simulation's order (empty without obstacles).
     energy : dict of (T,) ndarray
         ``kinetic``, ``strain``, ``external_work``, ``active_work`` (the active
         moments'), ``friction_dissipation`` (since t = 0) and ``numerical`` (the
@@ -242,6 +285,7 @@ class Results:
     gap: np.ndarray = None
     contact_state: np.ndarray = None
     energy: dict = field(default_factory=dict)
+    obstacles: list = field(default_factory=list)
     step_time: np.ndarray = field(default_factory=lambda: np.zeros(0))
     step_dt: np.ndarray = field(default_factory=lambda: np.zeros(0))
     newton_iterations: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
@@ -268,7 +312,8 @@ class Results:
         ``velocities (T, N, 3)``, ``com``, ``com_velocity``, ``angular_momentum (T, 3)``, ``rotation (T,)``,
         ``sliding_velocity``, ``friction_traction (T, C, 2)``, ``normal_force``, ``normal_pressure``,
         ``gap (T, C)``, ``contact_state (T, C)`` (int8),
-        group ``energy/`` (one ``(T,)`` dataset per term), group ``steps/`` (``time``,
+        group ``energy/`` (one ``(T,)`` dataset per term), groups ``obstacles/<k>/`` (``nodes (C_k,)``,
+        ``gap``, ``normal_force (T, C_k)``, ``force (T, C_k, 3)``, ``contact_state (T, C_k)``), group ``steps/`` (``time``,
         ``dt``, ``newton_iterations``, ``factorizations``, ``error``, ``rejections``),
         ``contact_nodes (C,)``, ``mesh/nodes (N, 3)``, ``mesh/elements (E, 8)``, group
         ``specification/`` (its attributes: the run's specification, see
@@ -289,6 +334,8 @@ class Results:
         for k, t in enumerate(self.time):
             snapshot = {key: value[k] for key, value in arrays.items()}
             snapshot.update({key: self.energy[key][k] for key in ENERGY_KEYS}, time=t)
+            snapshot["obstacles"] = [dict(nodes=o.nodes, **{name: getattr(o, name)[k] for name in _OBSTACLE_SERIES})
+                                     for o in self.obstacles]
             writer.append(snapshot)
         writer.close({name: getattr(self, attribute) for name, (attribute, _) in STEP_FIELDS.items()},
                      "complete" if self.state == "running" else self.state, self.message)
@@ -318,6 +365,9 @@ class Results:
                 normal_force=f["normal_force"][...],
                 **{name: f[name][...] for name in _CONTACT_SERIES if name in f},
                 energy={key: f[f"energy/{key}"][...] for key in ENERGY_KEYS},
+                obstacles=[ObstacleContacts(nodes=f[f"obstacles/{j}/nodes"][...],
+                                            **{name: f[f"obstacles/{j}/{name}"][...] for name in _OBSTACLE_SERIES})
+                           for j in range(len(f["obstacles"]) if "obstacles" in f else 0)],
                 **records,
                 state=str(f.attrs["state"]) if layout >= 3 else
                 ("interrupted" if f.attrs["interrupted"] else "complete"),
@@ -369,6 +419,11 @@ class Results:
             gap=stack("gap", (c,)),
             contact_state=stack("contact_state", (c,)).astype(np.int8),
             energy={k: np.array([s[k] for s in snapshots], dtype=float) for k in ENERGY_KEYS},
+            obstacles=[ObstacleContacts(
+                nodes=np.asarray(contact["nodes"], dtype=np.int64),
+                **{name: np.stack([np.asarray(s["obstacles"][j][name], dtype=_dtype(name)) for s in snapshots])
+                   for name in _OBSTACLE_SERIES})
+                for j, contact in enumerate(snapshots[0].get("obstacles", ()) if snapshots else ())],
             **{attribute: np.asarray(steps[name], dtype=dtype) for name, (attribute, dtype) in STEP_FIELDS.items()},
             state=state, message=message,
         )

@@ -1,0 +1,129 @@
+"""Rigid obstacles against references: a block on an incline below and above tan θ = μ
+(Coulomb: at rest, resp. a = g (sin θ − μ cos θ)), a block dropped onto a frictionless
+slope (no tunnelling; momentum along the slope conserved), a cantilever propped by a peg
+(the reaction of a propped cantilever under a mid-span load, 5F/16), and the named errors
+of bad obstacles."""
+
+import numpy as np
+import pytest
+
+import elastoslide as es
+
+G = 9.81
+
+
+def block_on(angle, length=0.02, width=0.01, height=0.005, divisions=(4, 2, 1)):
+    """A beam rotated about X by `angle` so that its bottom lies on the incline Y = Z tan θ."""
+    beam = es.Beam(length=length, width=width, height=height, divisions=divisions)
+    c, s = np.cos(angle), np.sin(angle)
+    rotation = np.array([[1, 0, 0], [0, c, s], [0, -s, c]])
+    body = es.HexMesh(beam.nodes @ rotation.T, beam.elements)
+    # The bottom (η = −1) faces of the structured beam's lowest element layer.
+    nz, nx, ny = divisions
+    body.add_face_set("bottom", [(e, 2) for e in range(nz * nx)])
+    return body
+
+
+MATERIAL = es.StVenantKirchhoff(young=1e7, poisson=0.3, density=1e3)
+
+
+def downhill(results, angle):
+    """The CoM's travel along the incline, positive downhill [m]."""
+    down = -np.array([0.0, np.sin(angle), np.cos(angle)])
+    return (results.com - results.com[0]) @ down
+
+
+@pytest.mark.validation
+@pytest.mark.parametrize("angle, mu", [(np.radians(30), 0.3), (np.radians(10), 0.3)])
+def test_a_block_on_an_incline_stays_below_tan_theta_mu_and_slides_above_it(angle, mu, record_validation):
+    sim = es.Simulation(block_on(angle), MATERIAL, floor=None, gravity=G,
+                        obstacles=[es.Incline(angle, mu=mu, epsilon=1e-4)])
+    res = sim.run(t_end=0.2, output_interval=0.005)
+    s = downhill(res, angle)
+    if np.tan(angle) > mu:
+        # Fit s = s0 + v0 t + a t²/2 after the contact's first settling (t ≥ 0.02 s).
+        late = res.time >= 0.02
+        a = 2 * np.polyfit(res.time[late], s[late], 2)[0]
+        record_validation("incline.sliding_acceleration", a, reference=G * (np.sin(angle) - mu * np.cos(angle)),
+                          tolerance=0.01, relation="rel", unit="m/s²")
+    else:
+        # At rest but for the regularized law's creep, v ≈ ε tan θ / μ (< ε).
+        speed = np.abs(np.gradient(s, res.time))[res.time >= 0.05].max()
+        record_validation("incline.speed_below_threshold", speed, tolerance=1e-4, unit="m/s")
+    # The penalty's penetration t_n / k, k = 100 E / h (h = √(face area) = 5 mm): the mean
+    # weight's is ρ g H cos θ / k = 2.4e-10 m; the start at zero gap drops the block onto
+    # the slope (no preload on obstacles) and rocks it on its contact, which shifts the
+    # pressure toward its edges (measured: up to 7 times the mean sliding, 11 at rest, where
+    # nothing damps the rocking). Bound: 20 times.
+    static = 1e3 * G * 0.005 * np.cos(angle) / (100 * 1e7 / 0.005)
+    assert res.obstacles[0].gap.min() > -20 * static
+
+
+@pytest.mark.validation
+def test_a_drop_onto_a_frictionless_slope_does_not_tunnel_and_keeps_the_momentum_along_it(record_validation):
+    angle = np.radians(20)
+    normal = np.array([0.0, np.cos(angle), -np.sin(angle)])
+    along = np.array([0.0, np.sin(angle), np.cos(angle)])
+    body = block_on(angle)
+    lifted = es.HexMesh(body.nodes + 0.002 * normal, body.elements)  # 2 mm above the slope
+    lifted.add_face_set("bottom", [(e, 2) for e in range(8)])
+    v0 = 0.5
+    sim = es.Simulation(lifted, MATERIAL, floor=None, gravity=0.0, obstacles=[es.Incline(angle, mu=0.0)])
+    # Falling onto it at 0.5 m/s while sliding up it at 0.1 m/s; outputs every 10 µs to see
+    # the impact (about 20 µs long).
+    res = sim.run(t_end=0.008, output_interval=1e-5, initial_velocity=-v0 * normal + 0.1 * along)
+    gap = res.obstacles[0].gap
+    assert gap.min() < 0, "the block reaches the slope"
+    # Bound: the penetration of a rigid block of the same mass on the penalty's spring k A
+    # (A the bottom's area) at the impact speed, v0 √(m / (k A)); the body's own compliance
+    # in series only lowers it.
+    mass, area, k = 1e3 * 0.02 * 0.01 * 0.005, 0.02 * 0.01, 100 * 1e7 / 0.005
+    record_validation("slope_drop.deepest_penetration", -gap.min() / (v0 * np.sqrt(mass / (k * area))),
+                      tolerance=1.0, unit="of the rigid block's")
+    # Frictionless: no force along the slope, so the momentum along it stays.
+    record_validation("slope_drop.momentum_along_slope", np.abs(res.com_velocity @ along - 0.1).max() / 0.1,
+                      tolerance=1e-6, unit="relative")
+    assert res.com_velocity[-1] @ normal > 0, "it bounced back off"
+
+
+@pytest.mark.validation
+def test_a_peg_props_a_cantilever_with_the_reaction_5F_over_16(record_validation):
+    # Cantilever clamped at Z = 0, a peg touching its side at the tip, a lateral force F
+    # at mid-span toward the peg, ramped over 20 first-bending periods: the peg's reaction
+    # is the propped cantilever's R = F a² (3L − a) / (2 L³) = 5F/16 at a = L/2
+    # (Euler–Bernoulli, small deflection; the 40×2×2 mesh and 3D effects: < 1 %).
+    length, side = 0.1, 0.005
+    beam = es.Beam(length=length, width=side, height=side, divisions=(40, 2, 2))
+    beam.add_face_set("side", [(e, 3) for e in range(beam.num_elements) if e % 2 == 1])  # ξ = +1 at X = +b/2
+    material = es.StVenantKirchhoff(young=1e8, poisson=0.3, density=1e3)
+    radius = 0.002
+    peg = es.Peg(x=side / 2 + radius, z=length, radius=radius, face_set="side")
+    mid = [n for n in beam.node_set("top") if abs(beam.nodes[n, 2] - length / 2) < 1e-9]
+    force = 0.01  # [N], deflecting the free cantilever's tip 2·10⁻⁴ L
+    load = es.NodalForce(mid, (force / len(mid), 0.0, 0.0), factor=es.programs.Trapezoid(rise=0.2, hold=1.0, fall=0.1))
+    sim = es.Simulation(beam, material, floor=None, loads=[load], gravity=0.0, clamp="tail", obstacles=[peg])
+    res = sim.run(t_end=0.3, output_interval=0.002)
+    hold = res.time >= 0.25
+    reaction = -res.obstacles[0].force[hold, :, 0].sum(axis=1).mean()
+    record_validation("peg_cantilever.reaction", reaction, reference=5 * force / 16, tolerance=0.02, relation="rel",
+                      unit="N")
+    # No node inside the peg deeper than the penalty's t_n / k at the peak nodal force.
+    assert res.obstacles[0].gap.min() > -1e-3 * side
+
+
+@pytest.mark.parametrize("make, message", [
+    (lambda: es.Peg(x=0.0, z=0.05, radius=0.003), "obstacle 0: the peg .* overlaps the body at t = 0: node"),
+    (lambda: es.Box(lower=(-1, -1, 0.015), upper=(1, 0.001, 0.035)), "overlaps the body at t = 0"),
+    (lambda: es.Peg(x=0.1, z=0.05, radius=-1.0), "radius"),
+    (lambda: es.Incline(0.2, mu=-0.1), "mu"),
+    (lambda: es.Incline(2.0), "angle"),
+    (lambda: es.Peg(x=0.1, z=0.05, radius=0.01, face_set="nowhere"), "nowhere"),
+    (lambda: es.Terrain([0, 1], [0, 1], lambda x, z: np.nan), "not a finite number"),
+    (lambda: es.Terrain([0, 1], [0, 1], lambda x, z: 1 / 0), "the terrain callable failed"),
+    (lambda: es.Terrain([0, 1], [0, 1], np.zeros((3, 2))), "shape"),
+    (lambda: es.HalfSpace(normal=(0, 0)), "normal"),
+])
+def test_bad_obstacles_are_named_errors_before_the_state_moves(make, message):
+    beam = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(10, 1, 1))
+    with pytest.raises(ValueError, match=message):
+        es.Simulation(beam, MATERIAL, floor=None, obstacles=[make()])
