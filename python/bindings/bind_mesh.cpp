@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "conversion.hpp"
+#include "elastoslide/mesh/boundary_faces.hpp"
 #include "elastoslide/mesh/box_mesh.hpp"
 #include "elastoslide/mesh/hex_mesh.hpp"
 
@@ -50,7 +51,10 @@ void define_mesh(py::module_& m) {
             for (const auto& [e, k] : faces) f.push_back({e, k});
             add_face_set(h, name, std::move(f));
           },
-          py::arg("name"), py::arg("faces"));
+          py::arg("name"), py::arg("faces"))
+      .def(
+          "boundary_faces", [](const HexMesh& h) { return face_node_ids(h, boundary_faces(h)); },
+          "(F, 4) node ids of the faces no two elements share, counter-clockwise seen from outside.");
 
   m.def("make_beam_mesh", &make_beam_mesh, py::arg("length"), py::arg("width"), py::arg("height"), py::arg("nz"),
         py::arg("nx"), py::arg("ny"),

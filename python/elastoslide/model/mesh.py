@@ -71,6 +71,12 @@ class HexMesh:
         """Add (or replace) a named face set of (element, local face 0..5) pairs."""
         self._mesh.add_face_set(name, [(int(e), int(f)) for e, f in faces])
 
+    def boundary_faces(self) -> np.ndarray:
+        """(F, 4) node ids of the mesh's boundary faces (those no two elements share),
+        counter-clockwise seen from outside, so the right-hand normal points out of the
+        body: the surface to draw. Computed by the core."""
+        return np.asarray(self._mesh.boundary_faces(), dtype=np.int64)
+
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.num_nodes} nodes, {self.num_elements} elements)"
 
