@@ -56,7 +56,7 @@ SECTION_SPEEDS = np.array([[0.0, (0.5 + 0.1) / 2, 0.2],
 def first_outputs(results, count):
     """`results` cut to its first `count` outputs."""
     series = {f.name: getattr(results, f.name)[:count] for f in dataclasses.fields(results)
-              if f.name not in ("contact_nodes", "energy", "timings", "step_time", "step_dt", "newton_iterations",
+              if f.name not in ("contact_nodes", "elements", "energy", "timings", "step_time", "step_dt", "newton_iterations",
                                 "state", "message")}
     return dataclasses.replace(results, energy={k: v[:count] for k, v in results.energy.items()}, **series)
 

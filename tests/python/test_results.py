@@ -33,6 +33,10 @@ def test_save_load_round_trip(run, tmp_path):
     back = es.Results.load(tmp_path / "copy.h5")
     np.testing.assert_array_equal(back.positions, res.positions)
     np.testing.assert_array_equal(back.contact_nodes, res.contact_nodes)
+    # The connectivity travels with the results (a 10 × 2 × 2 beam), in memory and in the files.
+    assert res.elements.shape == (40, 8)
+    np.testing.assert_array_equal(back.elements, res.elements)
+    np.testing.assert_array_equal(es.Results.load(run[0]).elements, res.elements)
 
 
 def test_load_rejects_other_files(tmp_path):
@@ -42,6 +46,18 @@ def test_load_rejects_other_files(tmp_path):
         f["x"] = [1, 2]
     with pytest.raises(ValueError, match="not an elastoslide results file"):
         es.Results.load(tmp_path / "other.h5")
+
+
+def test_a_file_without_positions_is_a_clear_error(run, tmp_path):
+    import h5py
+
+    _, res = run
+    res.save(tmp_path / "copy.h5")
+    with h5py.File(tmp_path / "copy.h5", "a") as f:
+        del f["displacements"]
+    with pytest.raises(ValueError, match=r"copy.h5: the results file has no dataset 'displacements' "
+                                         r"\(the node displacements, hence positions\)"):
+        es.Results.load(tmp_path / "copy.h5")
 
 
 def test_resuming_from_a_checkpoint_reaches_the_same_end_state(tmp_path):

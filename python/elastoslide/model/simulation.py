@@ -298,7 +298,7 @@ class Simulation:
                     writer.close(sim.step_records(0), state, str(failure or ""))
                 except OSError as error:
                     failure = failure or error
-        results = Results._from_snapshots(mesh.nodes, snapshots, sim.contact_nodes, sim.step_records(0),
+        results = Results._from_snapshots(mesh.nodes, mesh.elements, snapshots, sim.contact_nodes, sim.step_records(0),
                                           "failed" if failure is not None else state, str(failure or ""))
         results.timings = sim.timings
         if failure is not None:

@@ -41,6 +41,16 @@ _SERIES = {
 # The contact outputs of layout 4, and what a file of an earlier layout reads as.
 _CONTACT_SERIES = {"normal_pressure": np.nan, "gap": np.nan, "contact_state": -1}
 
+# What every readable file holds (the others are optional or of later layouts), and what each is.
+REQUIRED_DATASETS = {
+    "time": "the output times", "mesh/nodes": "the reference node coordinates",
+    "mesh/elements": "the mesh connectivity", "displacements": "the node displacements, hence positions",
+    "velocities": "the node velocities", "com": "the centre of mass", "com_velocity": "its velocity",
+    "angular_momentum": "the angular momentum", "contact_nodes": "the contact points",
+    "sliding_velocity": "the sliding velocities", "friction_traction": "the friction tractions",
+    "normal_force": "the normal forces", **{f"energy/{key}": "an energy term" for key in ENERGY_KEYS},
+}
+
 # Per-step records: HDF5 dataset steps/<name> (the core's step_records key) -> Results attribute, dtype.
 STEP_FIELDS = {
     "time": ("step_time", float),
@@ -184,6 +194,9 @@ class Results:
         About the centre of mass [kg·m²/s].
     contact_nodes : (C,) ndarray
         Node ids of the contact points (the bottom face's nodes).
+    elements : (E, 8) ndarray of int
+        The mesh's connectivity (hex8 node order), for drawing the body; (0, 8) when
+        unknown (results built by hand, files saved without it).
     sliding_velocity, friction_traction : (T, C, 2) ndarray
         (X, Z) components at each contact point [m/s], [Pa].
     normal_force : (T, C) ndarray
@@ -251,6 +264,7 @@ class Results:
     state: str = "complete"
     message: str = ""
     timings: dict = field(default_factory=dict)
+    elements: np.ndarray = None
 
     def __post_init__(self):
         # Results built without the contact outputs (files before layout 4, by hand) hold
@@ -258,6 +272,7 @@ class Results:
         for name, missing in _CONTACT_SERIES.items():
             if getattr(self, name) is None:
                 setattr(self, name, np.full(np.shape(self.normal_force), missing, dtype=_dtype(name)))
+        self.elements = np.zeros((0, 8), np.int64) if self.elements is None else np.asarray(self.elements, np.int64)
 
     @property
     def interrupted(self) -> bool:
@@ -276,9 +291,9 @@ class Results:
         ``state``, ``message``, ``interrupted``, ``elastoslide_version`` and ``build`` (the
         core's build as JSON, :func:`elastoslide.build_info`). Files written by a run also hold
         ``checkpoint/`` (the state at the last output), from which :meth:`Simulation.run`
-        can resume."""
+        can resume. `elements` (E, 8) replaces :attr:`elements` in the file."""
         reference = self.positions[0] - self.displacements[0] if len(self.time) else np.zeros((0, 3))
-        writer = ResultsWriter(path, reference, np.zeros((0, 8), np.int64) if elements is None else elements,
+        writer = ResultsWriter(path, reference, self.elements if elements is None else elements,
                                self.contact_nodes)
         arrays = {"displacement": self.displacements, "velocity": self.velocities, "com": self.com,
                   "com_velocity": self.com_velocity, "angular_momentum": self.angular_momentum,
@@ -302,6 +317,10 @@ class Results:
             if layout not in READABLE_LAYOUTS:
                 raise ValueError(f"{path}: not an elastoslide results file of layout "
                                  f"{' or '.join(map(str, READABLE_LAYOUTS))}")
+            missing = [name for name in REQUIRED_DATASETS if name not in f]
+            if missing:
+                raise ValueError(f"{path}: the results file has no dataset {missing[0]!r} "
+                                 f"({REQUIRED_DATASETS[missing[0]]}): it is damaged or was not written by elastoslide")
             nodes = f["mesh/nodes"][...]
             u = f["displacements"][...]
             steps = f["steps"] if "steps" in f else {}
@@ -313,7 +332,7 @@ class Results:
                 velocities=f["velocities"][...], com=f["com"][...], com_velocity=f["com_velocity"][...],
                 angular_momentum=f["angular_momentum"][...],
                 rotation=f["rotation"][...] if "rotation" in f else np.full(f["time"].shape, np.nan),
-                contact_nodes=f["contact_nodes"][...],
+                contact_nodes=f["contact_nodes"][...], elements=f["mesh/elements"][...],
                 sliding_velocity=f["sliding_velocity"][...], friction_traction=f["friction_traction"][...],
                 normal_force=f["normal_force"][...],
                 **{name: f[name][...] for name in _CONTACT_SERIES if name in f},
@@ -344,7 +363,7 @@ class Results:
             return state, {key: str(value) for key, value in spec.items()}
 
     @classmethod
-    def _from_snapshots(cls, reference_nodes, snapshots, contact_nodes, steps, state, message=""):
+    def _from_snapshots(cls, reference_nodes, elements, snapshots, contact_nodes, steps, state, message=""):
         def stack(key, shape):
             if not snapshots:
                 return np.zeros((0,) + shape)
@@ -362,6 +381,7 @@ class Results:
             angular_momentum=stack("angular_momentum", (3,)),
             rotation=stack("rotation", ()),
             contact_nodes=np.asarray(contact_nodes, dtype=np.int64),
+            elements=elements,
             sliding_velocity=stack("sliding_velocity", (c, 2)),
             friction_traction=stack("friction_traction", (c, 2)),
             normal_force=stack("normal_force", (c,)),
