@@ -16,6 +16,24 @@ from .plots import (check_magnify, check_results, house_style, start_label, time
 GIF_DPI = 100
 
 
+def frame_indices(results, frames) -> np.ndarray:
+    """Indices of the outputs an animation of at most `frames` frames shows: evenly
+    subsampled, first and last kept. ValueError for fewer than two outputs or frames."""
+    check_results(results, 2)
+    if not (isinstance(frames, Integral) and frames >= 2):
+        raise ValueError(f"frames must be an integer >= 2, got {frames!r}")
+    count = len(results.time)
+    return np.unique(np.linspace(0, count - 1, min(frames, count)).round().astype(int))
+
+
+def gif_writer(fps) -> PillowWriter:
+    """The GIF writer of the animations (pillow) at `fps` frames per second (ValueError
+    unless a finite positive rate)."""
+    if not (isinstance(fps, (int, float)) and math.isfinite(fps) and fps > 0):
+        raise ValueError(f"fps must be a finite positive rate [1/s], got {fps!r}")
+    return PillowWriter(fps=fps)
+
+
 @house_style
 def animate_top_view(results, path, frames: int = 100, fps: float = 20.0, magnify: float = 1.0,
                      title: str = "Top view") -> Path:
@@ -39,15 +57,10 @@ def animate_top_view(results, path, frames: int = 100, fps: float = 20.0, magnif
     Path
         `path`.
     """
-    check_results(results, 2)
-    if not (isinstance(frames, Integral) and frames >= 2):
-        raise ValueError(f"frames must be an integer >= 2, got {frames!r}")
-    if not (isinstance(fps, (int, float)) and math.isfinite(fps) and fps > 0):
-        raise ValueError(f"fps must be a finite positive rate [1/s], got {fps!r}")
+    indices = frame_indices(results, frames)
+    writer = gif_writer(fps)
     magnify = check_magnify(magnify)
     outlines = top_view_outlines(results, magnify)
-    count = len(results.time)
-    indices = np.unique(np.linspace(0, count - 1, min(frames, count)).round().astype(int))
     if magnify != 1:
         title = f"{title} (displacements ×{magnify:g})"
     # Limits from every output, so the view never jumps.
@@ -58,7 +71,6 @@ def animate_top_view(results, path, frames: int = 100, fps: float = 20.0, magnif
     ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize="small")
     clock = ax.text(0.01, 0.97, "", transform=ax.transAxes, va="top")
     path = Path(path)
-    writer = PillowWriter(fps=fps)
     with writer.saving(figure, path, dpi=GIF_DPI):
         for k in indices:
             body.set_xy(outlines[k])
@@ -67,4 +79,4 @@ def animate_top_view(results, path, frames: int = 100, fps: float = 20.0, magnif
     return path
 
 
-__all__ = ["animate_top_view"]
+__all__ = ["animate_top_view", "frame_indices", "gif_writer"]

@@ -21,6 +21,8 @@ SNAPSHOT_COUNT = 6
 PROFILE_COUNT = 4
 LINE_STYLES = ("-", "--", ":", "-.")
 # Legend of the energy terms; a term not listed is named after its key.
+# Colours of the contact states (Results.contact_state's codes; -1: the results hold none).
+CONTACT_STATE_COLOURS = {-1: "#dddddd", 0: "#f0f0f0", 1: "#3b75af", 2: "#ef8636"}
 ENERGY_LABELS = {"external_work": "external work", "active_work": "active work",
                  "friction_dissipation": "friction dissipation", "numerical": "numerical remainder"}
 
@@ -404,7 +406,7 @@ def plot_contact_state(results, title: str = "Contact state along the body") -> 
     levels, state = section_contact_state(results)
     figure = new_figure((8, 4))
     axes = figure.subplots()
-    colours = ListedColormap(["#dddddd", "#f0f0f0", "#3b75af", "#ef8636"])  # no data, open, stick, slip
+    colours = ListedColormap([CONTACT_STATE_COLOURS[k] for k in (-1, 0, 1, 2)])
     mesh = axes.pcolormesh(results.time, levels, state.T, shading="nearest", cmap=colours,
                            norm=BoundaryNorm([-1.5, -0.5, 0.5, 1.5, 2.5], colours.N))
     bar = figure.colorbar(mesh, ax=axes, ticks=[-1, 0, 1, 2])
