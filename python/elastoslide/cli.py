@@ -52,6 +52,8 @@ def main(argv=None) -> int:
     reproduce.add_argument("--quiet", action="store_true", help="no progress bar")
     plot = commands.add_parser("plot", help="redraw the figures of a run directory")
     plot.add_argument("directory", type=Path)
+    plot.add_argument("--3d", dest="three_d", action="store_true",
+                      help="also the 3D views: view_3d.png, view_3d_contact_state.png, view_3d.gif")
     optimize = commands.add_parser("optimize", help="optimize a control problem (see examples/control_*.toml)")
     optimize.add_argument("problem", type=Path, help="problem file: a run configuration with a [control] table")
     optimize.add_argument("--out", type=Path, required=True, help="optimization directory (created)")
@@ -81,7 +83,7 @@ def main(argv=None) -> int:
 
             optimize_case(args.problem, args.out, args.method, args.max_evaluations, args.resume, not args.quiet)
         else:
-            plot_case(args.directory)
+            plot_case(args.directory, three_d=args.three_d)
     except (ConfigError, ValueError, OSError) as error:
         print(f"elastoslide: error: {error}", file=sys.stderr)
         return 2
@@ -146,14 +148,34 @@ def sweep_study(args) -> int:
     return 130 if s["interrupted"] else 0
 
 
-def plot_case(directory) -> None:
-    """Redraw the figures and the GIF of a run directory from its files."""
+def plot_case(directory, three_d: bool = False) -> None:
+    """Redraw the figures and the GIF of a run directory from its files (`three_d`: and
+    its 3D views, :func:`draw_3d`)."""
     directory = Path(directory)
     config = load_config(directory / "config.toml")
     results = Results.load(directory / "results.h5")
     if results.state != "complete":
         print(f"elastoslide: {directory / 'results.h5'}: {describe_state(results)}", file=sys.stderr)
     draw(config, results, directory)
+    if three_d:
+        draw_3d(config, results, directory)
+
+
+def draw_3d(config, results, out: Path) -> list[Path]:
+    """The 3D views of a run: ``view_3d.png`` (the body at the end, coloured by speed),
+    ``view_3d_contact_state.png`` (its contact points, when it has any) and ``view_3d.gif``
+    (the motion, coloured by speed; with two outputs or more)."""
+    from .output.plots import save_figure
+    from .output.view_3d import animate_3d, plot_3d
+
+    magnify, floor = config.output["magnify"], len(results.contact_nodes) > 0
+    written = [save_figure(plot_3d(results, floor=floor, magnify=magnify), out / "view_3d.png")]
+    if floor:
+        written.append(save_figure(plot_3d(results, color_by="contact_state", magnify=magnify),
+                                   out / "view_3d_contact_state.png"))
+    if len(results.time) >= 2:
+        written.append(animate_3d(results, out / "view_3d.gif", floor=floor, magnify=magnify))
+    return written
 
 
 def describe_state(results) -> str:

@@ -89,6 +89,17 @@ def test_plot_redraws_a_run_directory(run_dir):
     assert cli.main(["plot", str(out)]) == 0
     assert imread(out / "com.png").std() > 0
     assert (out / "top_view.gif").stat().st_size > 0
+    assert not (out / "view_3d.png").exists()  # only with --3d
+
+
+def test_plot_3d_writes_the_3d_views(run_dir):
+    out, results = run_dir
+    assert cli.main(["plot", str(out), "--3d"]) == 0
+    for name in ("view_3d", "view_3d_contact_state"):
+        with Image.open(out / f"{name}.png") as image:
+            assert image.size == (1200, 800) and np.asarray(image.convert("L")).std() > 0
+    with Image.open(out / "view_3d.gif") as gif:
+        assert gif.n_frames == len(results.time)
 
 
 @pytest.mark.parametrize("edit, message", [
