@@ -15,18 +15,9 @@ from elastoslide.output import view_3d
 from elastoslide.output.plots import CONTACT_STATE_COLOURS, save_figure
 from elastoslide.output.view_3d import animate_3d, plot_3d
 
-BODY = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(6, 1, 1))
+from test_plots import run  # noqa: F401 (the fixture: 11 outputs of a wriggling 10 × 1 × 1 beam on the floor)
 
-
-@pytest.fixture(scope="module")
-def run():
-    # A short wriggle of a coarse beam: 5 outputs, moving (speeds > 0) and touching the floor.
-    material = es.StVenantKirchhoff(young=1.7e7, poisson=0.3, density=1.7e3)
-    floor = es.RoughPlane(mu=1.0, epsilon=1e-4, normal_pressure="weight")
-    loads = [es.EndTorque("tail", es.programs.Sine(amplitude=-2e-3, period=0.1)),
-             es.EndTorque("head", es.programs.Sine(amplitude=2e-3, period=0.1, phase=np.pi / 2))]
-    sim = es.Simulation(BODY, material, floor, loads, gravity=9.81, integrator="hht", alpha=-0.3)
-    return sim.run(t_end=0.02, dt=2e-3, output_interval=5e-3)
+BODY = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(10, 1, 1))  # the run's
 
 
 def body_collection(figure):
@@ -132,7 +123,7 @@ def test_a_bad_surface_is_a_value_error_naming_it(run, surface, message):
 
 @pytest.mark.parametrize("arguments, message", [
     ({"color_by": "stress"}, "color_by must be one of 'speed', 'contact_state', 'none', got 'stress'"),
-    ({"time": 0.7}, "times [0.7] lie outside the run [0, 0.02] s"),
+    ({"time": 0.7}, "times [0.7] lie outside the run [0, 0.05] s"),
     ({"time": "end"}, "time must be an instant [s] within the run, got 'end'"),
     ({"size": (640, 10)}, "size must be (width, height) in pixels"),
     ({"magnify": 0}, "magnify must be a finite positive factor"),

@@ -310,7 +310,7 @@ def animate_3d(results, path, frames: int = 100, fps: float = 20.0, color_by: st
     Returns
     -------
     Path
-        `path`.
+        The GIF written, `path`.
     """
     indices = frame_indices(results, frames)
     writer = gif_writer(fps)
