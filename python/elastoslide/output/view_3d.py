@@ -242,7 +242,7 @@ def plot_3d(results, time=None, color_by: str = "speed", surfaces=(), floor: boo
     time : float, optional
         Instant [s] within the run: the nearest output is drawn (default: the last).
     color_by : {"speed", "contact_state", "none"}
-        ``"speed"``: each boundary face by the mean node speed |v| [m/s] of its corners
+        ``"speed"``: each boundary face by the mean node speed ``|v|`` [m/s] of its corners
         (the velocities the results hold), with a colour bar; ``"contact_state"``: the
         contact points (on the body's underside, drawn over the translucent body) open
         (hollow), stick or slip; ``"none"``: one colour.
