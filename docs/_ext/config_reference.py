@@ -113,7 +113,7 @@ DESCRIPTIONS = {
         "epsilon": "regularization speed ε [m/s] of its friction",
         "law": '`"paper"` or `"smooth"` (as the floor\'s)',
         "contact_stiffness": "penalty stiffness k [Pa/m]; 0 takes the default 100 E/h",
-        "face_set": "the body's face set that may touch it",
+        "face_set": "the body's face set that may touch it (\"boundary\": the whole surface)",
     },
     "incline": {
         "angle": "slope θ [rad] rising along +Z, in (−π/2, π/2)",

@@ -162,19 +162,20 @@ def plot_case(directory, three_d: bool = False) -> None:
 
 
 def draw_3d(config, results, out: Path) -> list[Path]:
-    """The 3D views of a run: ``view_3d.png`` (the body at the end, coloured by speed),
-    ``view_3d_contact_state.png`` (its contact points, when it has any) and ``view_3d.gif``
-    (the motion, coloured by speed; with two outputs or more)."""
+    """The 3D views of a run with its obstacles: ``view_3d.png`` (the body at the end,
+    coloured by speed), ``view_3d_contact_state.png`` (its contact points, when it has any)
+    and ``view_3d.gif`` (the motion, coloured by speed; with two outputs or more)."""
     from .output.plots import save_figure
     from .output.view_3d import animate_3d, plot_3d
 
     magnify, floor = config.output["magnify"], len(results.contact_nodes) > 0
-    written = [save_figure(plot_3d(results, floor=floor, magnify=magnify), out / "view_3d.png")]
-    if floor:
-        written.append(save_figure(plot_3d(results, color_by="contact_state", magnify=magnify),
+    world = {"floor": floor, "surfaces": config.obstacles, "magnify": magnify}
+    written = [save_figure(plot_3d(results, **world), out / "view_3d.png")]
+    if floor or results.obstacles:
+        written.append(save_figure(plot_3d(results, color_by="contact_state", **world),
                                    out / "view_3d_contact_state.png"))
     if len(results.time) >= 2:
-        written.append(animate_3d(results, out / "view_3d.gif", floor=floor, magnify=magnify))
+        written.append(animate_3d(results, out / "view_3d.gif", **world))
     return written
 
 

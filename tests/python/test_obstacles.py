@@ -89,9 +89,10 @@ def test_a_drop_onto_a_frictionless_slope_does_not_tunnel_and_keeps_the_momentum
 @pytest.mark.validation
 def test_a_peg_props_a_cantilever_with_the_reaction_5F_over_16(record_validation):
     # Cantilever clamped at Z = 0, a peg touching its side at the tip, a lateral force F
-    # at mid-span toward the peg, ramped over 20 first-bending periods: the peg's reaction
-    # is the propped cantilever's R = F a² (3L − a) / (2 L³) = 5F/16 at a = L/2
-    # (Euler–Bernoulli, small deflection; the 40×2×2 mesh and 3D effects: < 1 %).
+    # at mid-span toward the peg, ramped over 20 first-bending periods: the peg holds the tip
+    # back by the free cantilever's tip deflection δ = 5 F L³ / (48 E I), so it presses with
+    # 3 E I δ / L³ (the propped cantilever's R = 5F/16; Euler–Bernoulli, small deflection;
+    # the 40×2×2 mesh and 3D effects: < 1 %).
     length, side = 0.1, 0.005
     beam = es.Beam(length=length, width=side, height=side, divisions=(40, 2, 2))
     beam.add_face_set("side", [(e, 3) for e in range(beam.num_elements) if e % 2 == 1])  # ξ = +1 at X = +b/2
@@ -105,8 +106,10 @@ def test_a_peg_props_a_cantilever_with_the_reaction_5F_over_16(record_validation
     res = sim.run(t_end=0.3, output_interval=0.002)
     hold = res.time >= 0.25
     reaction = -res.obstacles[0].force[hold, :, 0].sum(axis=1).mean()
-    record_validation("peg_cantilever.reaction", reaction, reference=5 * force / 16, tolerance=0.02, relation="rel",
-                      unit="N")
+    inertia = side**4 / 12
+    delta = 5 * force * length**3 / (48 * material.young * inertia)
+    record_validation("peg_cantilever.reaction", reaction, reference=3 * material.young * inertia * delta / length**3,
+                      tolerance=0.02, relation="rel", unit="N")
     # No node inside the peg deeper than the penalty's t_n / k at the peak nodal force.
     assert res.obstacles[0].gap.min() > -1e-3 * side
 
@@ -127,3 +130,25 @@ def test_bad_obstacles_are_named_errors_before_the_state_moves(make, message):
     beam = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(10, 1, 1))
     with pytest.raises(ValueError, match=message):
         es.Simulation(beam, MATERIAL, floor=None, obstacles=[make()])
+
+
+@pytest.mark.parametrize("obstacle", [
+    es.Incline(np.radians(20), point=(0.0, 0.01, 0.0)),
+    es.HalfSpace(point=(0.02, 0.0, 0.0), normal=(-1.0, 0.0, 0.2)),
+    es.Peg(x=0.01, z=0.05, radius=0.003),
+    es.Box(lower=(0.01, 0.0, 0.02), upper=(0.03, 0.004, 0.05)),
+], ids=["incline", "wall", "peg", "box"])
+def test_the_drawn_surface_lies_on_the_obstacle(obstacle):
+    # Every vertex the 3D views draw is on the surface the core's distance describes (d = 0
+    # to rounding).
+    vertices, triangles = obstacle.world_surface(((-0.05, 0.05), (0.0, 0.1)))
+    assert triangles.min() >= 0 and triangles.max() < len(vertices)
+    distances = np.array([obstacle.distance(v) for v in vertices])
+    assert np.abs(distances).max() <= 1e-12
+
+
+def test_drawn_terrain_is_the_core_interpolant():
+    terrain = es.Terrain(np.linspace(0, 0.1, 6), np.linspace(0, 0.2, 9), lambda x, z: 0.01 * np.sin(30 * x + 20 * z))
+    vertices, _ = terrain.world_surface(((0.0, 0.1), (0.0, 0.2)))
+    heights = np.array([terrain.height(x, z) for x, _, z in vertices])
+    assert np.array_equal(vertices[:, 1], heights)

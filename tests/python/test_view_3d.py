@@ -13,6 +13,7 @@ from PIL import Image
 import elastoslide as es
 from elastoslide.output import view_3d
 from elastoslide.output.plots import CONTACT_STATE_COLOURS, save_figure
+from elastoslide.output.results import ObstacleContacts
 from elastoslide.output.view_3d import animate_3d, plot_3d
 
 from test_plots import run  # noqa: F401 (the fixture: 11 outputs of a wriggling 10 × 1 × 1 beam on the floor)
@@ -73,6 +74,22 @@ def test_contact_points_are_coloured_by_their_state(run):
     states = run.contact_state[-1]
     assert set(np.unique(states)) <= {1, 2}  # on the floor, sticking or slipping
     expected = [to_rgba(CONTACT_STATE_COLOURS[s]) for s in states]
+    np.testing.assert_allclose(rows_sorted(points.get_facecolor()), rows_sorted(expected), atol=1e-12)
+
+
+def test_an_obstacles_closed_points_are_drawn_beside_the_floors(run):
+    # An obstacle touching the head's nodes at the last output, two of them closed (stick, slip):
+    # they are drawn with the floor's points; its open points are not.
+    head = BODY.node_set("head")
+    states = np.zeros((len(run.time), len(head)), np.int8)
+    states[-1, :2] = (1, 2)
+    zeros = np.zeros(states.shape)
+    touched = dataclasses.replace(run, obstacles=[ObstacleContacts(
+        nodes=head, gap=zeros, normal_force=zeros, force=np.zeros(states.shape + (3,)), contact_state=states)])
+    figure = plot_3d(touched, time=run.time[-1], color_by="contact_state")
+    figure.canvas.draw()
+    (points,) = [c for c in figure.axes[0].collections if c.get_zorder() == 3]
+    expected = [to_rgba(CONTACT_STATE_COLOURS[s]) for s in np.concatenate([run.contact_state[-1], [1, 2]])]
     np.testing.assert_allclose(rows_sorted(points.get_facecolor()), rows_sorted(expected), atol=1e-12)
 
 

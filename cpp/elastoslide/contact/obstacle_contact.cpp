@@ -5,6 +5,7 @@
 
 #include "elastoslide/contact/penalty_stiffness.hpp"
 #include "elastoslide/error.hpp"
+#include "elastoslide/mesh/boundary_faces.hpp"
 #include "elastoslide/mesh/face_quadrature.hpp"
 
 namespace elastoslide {
@@ -18,9 +19,14 @@ void ObstacleSpec::validate() const {
   require(!face_set.empty(), "an obstacle needs the face set of the body that may touch it");
 }
 
+std::vector<Face> contact_faces(const HexMesh& mesh, const std::string& face_set) {
+  if (face_set == "boundary" && !mesh.face_sets.count(face_set)) return boundary_faces(mesh);
+  return mesh.face_set(face_set);
+}
+
 void require_obstacle_fits(const HexMesh& mesh, const ObstacleSpec& spec) {
   spec.validate();
-  require(!mesh.face_set(spec.face_set).empty(),
+  require(!contact_faces(mesh, spec.face_set).empty(),
           "the face set '" + spec.face_set + "' touching " + spec.obstacle->describe() + " is empty");
   Scalar size = 0;
   for (int i = 0; i < 3; ++i) size = std::max(size, mesh.nodes.col(i).maxCoeff() - mesh.nodes.col(i).minCoeff());
@@ -36,7 +42,7 @@ ObstacleContact::ObstacleContact(const Model& model, ObstacleSpec spec, Scalar w
     : model_(model), spec_(std::move(spec)) {
   require_obstacle_fits(model.mesh(), spec_);
   const HexMesh& mesh = model.mesh();
-  const std::vector<Face>& faces = mesh.face_set(spec_.face_set);
+  const std::vector<Face> faces = contact_faces(mesh, spec_.face_set);
   const Scalar k = penalty_stiffness(model, faces, spec_.contact_stiffness);
   const DofMap& dofs = model.dofs();
   for (const auto& [node, area] : lumped_areas(mesh, faces)) {

@@ -33,11 +33,17 @@ struct ObstacleSpec {
   FrictionLaw law = FrictionLaw::paper;
   /// Penalty stiffness k [Pa/m]; 0: penalty_stiffness.hpp's default on the face set.
   Scalar contact_stiffness = 0;
-  std::string face_set;
+  /// The body's faces that may touch it: a face set of the mesh, or "boundary" (the
+  /// default, unless the mesh has a set of that name): the whole surface.
+  std::string face_set = "boundary";
   /// InputError naming the parameter for a missing obstacle, μ not finite and ≥ 0, ε not
   /// finite and > 0, k not finite and ≥ 0, or an empty face set name.
   void validate() const;
 };
+
+/// The faces named `face_set` (ObstacleSpec::face_set): the mesh's set of that name, or
+/// for "boundary" without one, boundary_faces(mesh). InputError listing the sets if absent.
+std::vector<Face> contact_faces(const HexMesh& mesh, const std::string& face_set);
 
 /// InputError unless `spec` is valid, its face set of `mesh` exists and is not empty, and
 /// no node of the mesh lies inside the obstacle in the reference state (deeper than 1e-9

@@ -29,12 +29,13 @@ class Obstacle:
         modulus and h the size of its smallest face in the face set, so that a point
         penetrates a hundredth of an element layer's compression under the same pressure.
     face_set : str
-        The body's face set that may touch the obstacle (``"bottom"`` by default; a face set
-        of the mesh's sides for pegs and walls beside the body).
+        The body's face set that may touch the obstacle: ``"boundary"`` (the default, unless
+        the mesh has a set of that name) is the body's whole surface; a smaller set (the
+        ``"bottom"`` of a body on a slope) makes fewer contact points.
     """
 
     def __init__(self, mu: float = 0.0, epsilon: float = 1e-4, law: str = "paper",
-                 contact_stiffness: float = 0.0, face_set: str = "bottom"):
+                 contact_stiffness: float = 0.0, face_set: str = "boundary"):
         self.mu, self.epsilon = real(mu, "mu"), real(epsilon, "epsilon")
         self.law, self.face_set = word(law, "law"), word(face_set, "face_set")
         self.contact_stiffness = real(contact_stiffness, "contact_stiffness")
@@ -49,8 +50,31 @@ class Obstacle:
         """The distance d [m] of the point x to the obstacle's surface (< 0 inside)."""
         return self._shape.distance(np.asarray(x, dtype=float))[0]
 
+    def world_surface(self, extent):
+        """The obstacle's surface for the 3D views (:func:`elastoslide.output.view_3d.plot_3d`'s
+        ``surfaces``) where it lies over the ground area ``extent = ((x_min, x_max), (z_min,
+        z_max))`` [m]: ``(vertices (V, 3), triangles (T, 3))``. Vertical surfaces (pegs,
+        walls) are drawn up to a tenth of the extent's span."""
+        raise NotImplementedError
+
     def _friction_repr(self) -> str:
         return f"mu={self.mu}, face_set={self.face_set!r}"
+
+
+def _drawn_height(extent) -> float:
+    """How high the views draw a surface unbounded upward: a tenth of the ground span."""
+    return 0.1 * max(extent[0][1] - extent[0][0], extent[1][1] - extent[1][0])
+
+
+def _grid(x, z, y):
+    """Vertices and triangles of the surface Y = y[j, i] over the grid x[i], z[j]."""
+    X, Z = np.meshgrid(x, z)
+    vertices = np.column_stack([X.ravel(), np.asarray(y).ravel(), Z.ravel()])
+    nx = len(x)
+    corner = (np.arange(len(z) - 1)[:, None] * nx + np.arange(nx - 1)[None, :]).ravel()
+    triangles = np.concatenate([np.column_stack([corner, corner + 1, corner + nx + 1]),
+                                np.column_stack([corner, corner + nx + 1, corner + nx])])
+    return vertices, triangles
 
 
 def _point(value, name: str) -> np.ndarray:
@@ -73,6 +97,22 @@ class HalfSpace(Obstacle):
 
     def _make_shape(self):
         return _core.HalfSpace(self.point, self.normal)
+
+    def world_surface(self, extent):
+        n = self.normal / np.linalg.norm(self.normal)
+        if abs(n[1]) > 0.1:  # a slope: its plane over the extent
+            x, z = np.array(extent[0]), np.array(extent[1])
+            X, Z = np.meshgrid(x, z)
+            y = self.point[1] - (n[0] * (X - self.point[0]) + n[2] * (Z - self.point[2])) / n[1]
+            return _grid(x, z, y)
+        # A wall (near vertical, drawn vertical): its trace on the ground across the extent.
+        along = np.array([-n[2], 0.0, n[0]]) / np.hypot(n[0], n[2])
+        foot = self.point * [1.0, 0.0, 1.0]
+        reach = [(np.array([x, 0.0, z]) - foot) @ along for x in extent[0] for z in extent[1]]
+        top = np.array([0.0, _drawn_height(extent), 0.0])
+        ends = [foot + t * along for t in (min(reach), max(reach))]
+        vertices = np.array([ends[0], ends[1], ends[1] + top, ends[0] + top])
+        return vertices, np.array([[0, 1, 2], [0, 2, 3]])
 
     def __repr__(self) -> str:
         return f"HalfSpace(point={self.point.tolist()}, normal={self.normal.tolist()}, {self._friction_repr()})"
@@ -106,6 +146,17 @@ class Peg(Obstacle):
     def _make_shape(self):
         return _core.Peg(self.x, self.z, self.radius)
 
+    def world_surface(self, extent, segments: int = 24):
+        angle = 2 * np.pi * np.arange(segments) / segments
+        ring = np.column_stack([self.x + self.radius * np.cos(angle), np.zeros(segments),
+                                self.z + self.radius * np.sin(angle)])
+        top = ring + [0.0, _drawn_height(extent), 0.0]
+        k, following = np.arange(segments), (np.arange(segments) + 1) % segments
+        sides = np.concatenate([np.column_stack([k, following, following + segments]),
+                                np.column_stack([k, following + segments, k + segments])])
+        cap = np.column_stack([np.full(segments - 2, segments), segments + k[1:-1], segments + k[2:]])
+        return np.vstack([ring, top]), np.concatenate([sides, cap])
+
     def __repr__(self) -> str:
         return f"Peg(x={self.x}, z={self.z}, radius={self.radius}, {self._friction_repr()})"
 
@@ -122,6 +173,12 @@ class Box(Obstacle):
 
     def _make_shape(self):
         return _core.BoxObstacle(self.lower, self.upper)
+
+    def world_surface(self, extent):
+        corners = np.array([[(self.lower, self.upper)[i >> k & 1][k] for k in range(3)] for i in range(8)])
+        # Each face of the box: the corners with one coordinate at its bound, as two triangles.
+        quads = [[0, 1, 3, 2], [4, 5, 7, 6], [0, 1, 5, 4], [2, 3, 7, 6], [0, 2, 6, 4], [1, 3, 7, 5]]
+        return corners, np.array([t for q in quads for t in ([q[0], q[1], q[2]], [q[0], q[2], q[3]])])
 
     def __repr__(self) -> str:
         return f"Box(lower={self.lower.tolist()}, upper={self.upper.tolist()}, {self._friction_repr()})"
@@ -167,6 +224,10 @@ class Terrain(Obstacle):
     def height(self, x: float, z: float) -> float:
         """The interpolated height f(X, Z) [m]."""
         return self._shape.height(real(x, "x"), real(z, "z"))
+
+    def world_surface(self, extent, samples: int = 31):
+        x, z = np.linspace(*extent[0], samples), np.linspace(*extent[1], samples)
+        return _grid(x, z, [[self._shape.height(xi, zj) for xi in x] for zj in z])
 
     def __repr__(self) -> str:
         return f"Terrain({self.x.size}×{self.z.size} grid, {self._friction_repr()})"

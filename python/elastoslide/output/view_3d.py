@@ -129,7 +129,7 @@ class View3D:
                  elevation, azimuth, title):
         self.results, self.color_by = results, check_color_by(color_by)
         width, height = check_size(size)
-        if color_by == "contact_state" and len(results.contact_nodes) == 0:
+        if color_by == "contact_state" and len(results.contact_nodes) == 0 and not results.obstacles:
             raise ValueError("color_by='contact_state': the results have no contact points (a floating body)")
         self.surface = BodySurface(results, magnify)
         figure = new_figure((width / dpi, height / dpi))
@@ -197,12 +197,25 @@ class View3D:
             # new each frame (mplot3d has no public setter of a scatter's 3D positions).
             if self.points is not None:
                 self.points.remove()
-            styles = [_state_style(code) for code in np.asarray(self.results.contact_state[k])]
-            self.points = self.ax.scatter(*plot_axes(self.surface.nodes[k, self.results.contact_nodes]).T,
+            nodes, states = contact_points(self.results, k)
+            styles = [_state_style(code) for code in states]
+            self.points = self.ax.scatter(*plot_axes(self.surface.nodes[k, nodes]).T,
                                           s=14, linewidths=0.8, depthshade=False, zorder=3,
                                           facecolors=[s["markerfacecolor"] for s in styles],
                                           edgecolors=[s["markeredgecolor"] for s in styles])
         self.clock.set_text(time_label(self.results.time[k]))
+
+
+def contact_points(results, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """Node ids and contact states at output `k` of the floor's contact points and of the
+    obstacles' closed ones (an obstacle's face set may be the whole surface: its open
+    points would hide the body)."""
+    nodes, states = [results.contact_nodes], [np.asarray(results.contact_state[k])]
+    for contact in results.obstacles:
+        closed = contact.contact_state[k] != 0
+        nodes.append(contact.nodes[closed])
+        states.append(contact.contact_state[k][closed])
+    return np.concatenate(nodes).astype(np.int64), np.concatenate(states)
 
 
 def _state_style(code) -> dict:
