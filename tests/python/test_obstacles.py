@@ -4,12 +4,16 @@ slope (no tunnelling; momentum along the slope conserved), a cantilever propped 
 (the reaction of a propped cantilever under a mid-span load, 5F/16), and the named errors
 of bad obstacles."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 import elastoslide as es
+from elastoslide.config import load_config
 
 G = 9.81
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 def block_on(angle, length=0.02, width=0.01, height=0.005, divisions=(4, 2, 1)):
@@ -152,3 +156,38 @@ def test_drawn_terrain_is_the_core_interpolant():
     vertices, _ = terrain.world_surface(((0.0, 0.1), (0.0, 0.2)))
     heights = np.array([terrain.height(x, z) for x, _, z in vertices])
     assert np.array_equal(vertices[:, 1], heights)
+
+
+@pytest.mark.validation
+def test_the_incline_preset_lands_and_slides_with_coulombs_acceleration(record_validation):
+    # examples/incline.toml: released with its head's lower edge on the slope, the beam tips
+    # onto it; from t = 0.2 s it slides at a = g (sin θ − μ cos θ) (fit of s(t) to t = 0.5 s).
+    config = load_config(EXAMPLES / "incline.toml")
+    res = config.simulation_object().run(t_end=config.run["t_end"], output_interval=config.run["output_interval"])
+    incline = config.obstacles[0]
+    theta, mu = incline.angle, incline.mu
+    late = res.time >= 0.2
+    a = 2 * np.polyfit(res.time[late], downhill(res, theta)[late], 2)[0]
+    record_validation("incline.preset_acceleration", a, reference=G * (np.sin(theta) - mu * np.cos(theta)),
+                      tolerance=0.01, relation="rel", unit="m/s²")
+
+
+def test_paraview_series_holds_each_obstacles_forces_on_its_points(tmp_path):
+    import meshio
+
+    # A beam falling onto a frictionless box step: the step's forces, gaps and states in
+    # the .vtu files are the results' at its points, zero (−1) elsewhere.
+    beam = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(10, 1, 1))
+    step = es.Box(lower=(-0.01, -0.01, 0.05), upper=(0.01, -1e-4, 0.11))
+    res = es.Simulation(beam, MATERIAL, floor=None, gravity=G, obstacles=[step]).run(t_end=0.01, output_interval=0.005)
+    pvd = res.to_vtk(tmp_path / "vtk", beam, MATERIAL)
+    assert pvd.exists()
+    last = meshio.read(tmp_path / "vtk" / f"results_{len(res.time) - 1:04d}.vtu")
+    contact = res.obstacles[0]
+    assert contact.normal_force[-1].max() > 0, "the beam rests on the step"
+    force = np.zeros((beam.num_nodes, 3))
+    force[contact.nodes] = contact.force[-1]
+    np.testing.assert_array_equal(last.point_data["obstacle_0_force"], force)
+    states = np.full(beam.num_nodes, -1)
+    states[contact.nodes] = contact.contact_state[-1]
+    np.testing.assert_array_equal(last.point_data["obstacle_0_contact_state"], states)

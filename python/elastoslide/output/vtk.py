@@ -21,7 +21,9 @@ def write_vtk(results, body, material, directory, element: str = "stabilized") -
 
     Point data: displacement, velocity [m, m/s], and on the contact nodes the sliding
     velocity and friction traction (zero elsewhere), the normal pressure [Pa], the gap [m]
-    and the contact state (0 open, 1 stick, 2 slip; −1 off the contact zone). Cell data: Green strain and Cauchy
+    and the contact state (0 open, 1 stick, 2 slip; −1 off the contact zone); on each
+    obstacle k's points ``obstacle_k_force`` (its force on the body [N], zero elsewhere),
+    ``obstacle_k_gap`` [m] and ``obstacle_k_contact_state`` (−1 elsewhere). Cell data: Green strain and Cauchy
     stress [Pa] (3×3) at each element's mean deformation gradient, computed by the core.
     Returns the .pvd path.
     """
@@ -43,6 +45,11 @@ def write_vtk(results, body, material, directory, element: str = "stabilized") -
         contact = {"normal_pressure": np.zeros(n), "gap": np.zeros(n), "contact_state": np.full(n, -1, np.int8)}
         for name, values in contact.items():
             values[results.contact_nodes] = getattr(results, name)[k]
+        for j, obstacle in enumerate(results.obstacles):
+            touching = {"force": np.zeros((n, 3)), "gap": np.zeros(n), "contact_state": np.full(n, -1, np.int8)}
+            for name, values in touching.items():
+                values[obstacle.nodes] = getattr(obstacle, name)[k]
+                contact[f"obstacle_{j}_{name}"] = values
         green, cauchy = model.element_strain_stress(results.displacements[k])
         mesh = meshio.Mesh(
             nodes, cells,
