@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "elastoslide/contact/peg.hpp"
 #include "elastoslide/loads/moment_field.hpp"
 #include "elastoslide/material/material.hpp"
 #include "elastoslide/mesh/box_mesh.hpp"
@@ -29,6 +30,7 @@ struct Workload {
   double t_end;
   std::vector<std::pair<std::string, double>> parameters;  // reported (W3, W4, W7: the preset's values)
   RoughPlane floor{1.0, 1e-4, NormalPressure::weight};     // the paper's plane, but W7's
+  std::vector<ObstacleSpec> obstacles;                      // W10's pegs
 };
 
 inline Program sine(double amplitude, double period) { return std::make_shared<Sine>(amplitude, period, 0.0); }

@@ -43,7 +43,7 @@ WorkloadRun run_workload(const workloads::Workload& w, const SimulationOptions& 
   WorkloadRun out;
   reset_peak_rss();
   Simulation sim(w.mesh, w.material, ElementTechnology::stabilized,
-                 FloorSpec{w.floor}, w.loads, options);
+                 FloorSpec{w.floor}, w.loads, options, w.obstacles);
   const auto start = Clock::now();
   sim.set_step_callback([&] {
     if (seconds_since(start) > workload_wall_budget)

@@ -114,6 +114,10 @@ DESCRIPTIONS = {
         "law": '`"paper"` or `"smooth"` (as the floor\'s)',
         "contact_stiffness": "penalty stiffness k [Pa/m]; 0 takes the default 100 E/h",
         "face_set": "the body's face set that may touch it (\"boundary\": the whole surface)",
+        "forward": "body-frame coefficient head-ward along the body's axis (default: `mu`; any of the three makes friction body-frame)",
+        "backward": "body-frame coefficient tail-ward (default: `mu`)",
+        "lateral": "body-frame coefficient across the axis (default: `mu`)",
+        "form": '`"direction"` or `"per_axis"` (as the floor\'s)',
     },
     "incline": {
         "angle": "slope θ [rad] rising along +Z, in (−π/2, π/2)",

@@ -4,6 +4,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
+#include <optional>
+
 #include "elastoslide/contact/box_obstacle.hpp"
 #include "elastoslide/contact/half_space.hpp"
 #include "elastoslide/contact/height_field.hpp"
@@ -41,13 +44,18 @@ void define_obstacles(py::module_& m) {
 
   py::class_<ObstacleSpec>(m, "ObstacleSpec", "An obstacle with its friction and the face set that may touch it.")
       .def(py::init([](std::shared_ptr<Obstacle> obstacle, Scalar mu, Scalar epsilon, const std::string& law,
-                       Scalar contact_stiffness, const std::string& face_set) {
+                       Scalar contact_stiffness, const std::string& face_set,
+                       std::optional<std::array<Scalar, 3>> body_frame, const std::string& form) {
              ObstacleSpec s{std::move(obstacle), mu, epsilon, parse_friction_law(law), contact_stiffness, face_set};
+             if (body_frame) s.body_frame = FrictionCoefficients{(*body_frame)[0], (*body_frame)[1], (*body_frame)[2]};
+             s.form = parse_anisotropic_form(form);
              s.validate();
              return s;
            }),
            py::kw_only(), py::arg("obstacle"), py::arg("mu"), py::arg("epsilon"), py::arg("law"),
-           py::arg("contact_stiffness"), py::arg("face_set"));
+           py::arg("contact_stiffness"), py::arg("face_set"), py::arg("body_frame") = py::none(),
+           py::arg("form") = "direction",
+           "body_frame: (forward, backward, lateral) coefficients instead of mu; form: 'direction' or 'per_axis'.");
   m.def("require_obstacle_fits", &require_obstacle_fits, py::arg("mesh"), py::arg("spec"),
         "ValueError unless the obstacle's face set of the mesh exists and is not empty and no node lies inside it.");
 }

@@ -106,7 +106,9 @@ OBSTACLES = {
                           "heights": ("a list of lists of numbers (one per z)", REQUIRED)}),
 }
 OBSTACLE_FRICTION = {"mu": (NUMBER, 0.0), "epsilon": (NUMBER, 1e-4), "law": (TEXT, "paper"),
-                     "contact_stiffness": (NUMBER, 0.0), "face_set": (TEXT, "boundary")}
+                     "contact_stiffness": (NUMBER, 0.0), "face_set": (TEXT, "boundary"),
+                     "forward": (NUMBER, None), "backward": (NUMBER, None), "lateral": (NUMBER, None),
+                     "form": (TEXT, "direction")}
 MATERIALS = {"st_venant_kirchhoff": StVenantKirchhoff, "neo_hookean": NeoHookean}
 
 

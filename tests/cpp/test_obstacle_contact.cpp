@@ -100,6 +100,71 @@ TEST(ObstacleContact, FrictionDampingIsTheResidualsVelocityDerivative) {
   }
 }
 
+// Friction on the pushed peg case at a velocity with parts along and across the beam: the
+// residual's friction part (the total minus the frictionless one) of `spec`.
+VecX friction_residual(const PegCase& p, const ObstacleSpec& spec, const VecX& v, SparseMatrix* damping,
+                       const VecX& u) {
+  ObstacleSpec frictionless = spec;
+  frictionless.mu = 0;
+  frictionless.body_frame.reset();
+  ObstacleContact with(p.model, spec, 0), without(p.model, frictionless, 0);
+  for (ObstacleContact* c : {&with, &without}) {
+    c->set_state(u, LoadState{}, 0);
+    c->start_step(VecX::Zero(u.size()), 0, false);
+  }
+  SparseMatrix stiffness = p.model.assembler().pattern();
+  stiffness.coeffs().setZero();
+  if (damping) {
+    *damping = stiffness;
+    p.residual(with, u, v, damping, 1);
+    p.residual(with, u, v, &stiffness, 0);
+    *damping -= stiffness;
+  }
+  return p.residual(with, u, v, nullptr, 0) - p.residual(without, u, v, nullptr, 0);
+}
+
+TEST(ObstacleContact, BodyFrameFrictionWithEqualCoefficientsIsTheIsotropicLaw) {
+  // The direction form with forward = backward = lateral = μ is −μ N Φ_ε(v) (to rounding).
+  const PegCase p;
+  ObstacleSpec body_frame = p.spec(0);
+  body_frame.body_frame = FrictionCoefficients{0.4, 0.4, 0.4};
+  VecX v(p.model.dofs().num_free());
+  for (Index k = 0; k < v.size(); ++k) v[k] = 1e-2 * std::sin(1.7 * k + 0.3);
+  const VecX isotropic = friction_residual(p, p.spec(0.4), v, nullptr, p.pushed());
+  ASSERT_GT(isotropic.norm(), 0);
+  EXPECT_LT((friction_residual(p, body_frame, v, nullptr, p.pushed()) - isotropic).norm(), 1e-14 * isotropic.norm());
+}
+
+TEST(ObstacleContact, BodyFrameFrictionResistsSlidingAlongAndAcrossTheAxisByItsCoefficients) {
+  // The straight beam moved 2 mm into the peg (its axis e_Z everywhere), every node sliding
+  // at 10 ε along +Z (head-ward: forward), −Z (backward) or +Y (across the beam, along the
+  // peg: lateral). Projected on a point's tangent plane, the slide and the axis are then
+  // parallel, resp. normal: the friction is −μ_dir N Φ_ε exactly. Its damping in Newton's
+  // matrix is symmetric and positive semi-definite.
+  const PegCase p;
+  ObstacleSpec spec = p.spec(0);
+  spec.body_frame = FrictionCoefficients{0.1, 0.3, 0.7};
+  const ObstacleSpec unit = p.spec(1.0);
+  NodeArray moved = NodeArray::Zero(p.mesh.num_nodes(), 3);
+  moved.col(0).setConstant(0.002);
+  const VecX u = p.model.free_from_displacement(moved);
+  const std::array<std::pair<int, Scalar>, 3> slides{{{2, 1e-2}, {2, -1e-2}, {1, 1e-2}}};
+  const std::array<Scalar, 3> expected{0.1, 0.3, 0.7};
+  for (int k = 0; k < 3; ++k) {
+    NodeArray velocity = NodeArray::Zero(p.mesh.num_nodes(), 3);
+    velocity.col(slides[k].first).setConstant(slides[k].second);
+    const VecX v = p.model.free_from_displacement(velocity);
+    SparseMatrix damping;
+    const VecX f = friction_residual(p, spec, v, &damping, u);
+    const VecX coulomb = friction_residual(p, unit, v, nullptr, u);  // the isotropic law with μ = 1
+    ASSERT_GT(coulomb.norm(), 0);
+    EXPECT_LT((f - expected[k] * coulomb).norm(), 1e-12 * f.norm()) << "slide " << k;
+    const Eigen::MatrixXd d(damping);
+    EXPECT_LT((d - d.transpose()).norm(), 1e-12 * d.norm());
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(d).eigenvalues().minCoeff(), -1e-12 * d.norm());
+  }
+}
+
 TEST(ObstacleContact, NamedErrorsBeforeTheRun) {
   PegCase p;
   ObstacleSpec inside = p.spec(0);

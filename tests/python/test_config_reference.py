@@ -159,7 +159,9 @@ PROBES = {
 }
 # Tables of keys the parsers take before any table check: listed, not probed.
 DISPATCH = {"`[[loads]]`": {"type", "label"},
-            "`[[obstacles]]`": {"type", "mu", "epsilon", "law", "contact_stiffness", "face_set"}, "program tables": {"type"}, "`[derived.NAME]`": {"quantity"}}
+            "`[[obstacles]]`": {"type", "mu", "epsilon", "law", "contact_stiffness", "face_set", "forward", "backward",
+                                "lateral", "form"}, "program tables": {"type"},
+            "`[derived.NAME]`": {"quantity"}}
 
 
 @pytest.fixture(scope="module")

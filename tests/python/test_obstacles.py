@@ -63,6 +63,42 @@ def test_a_block_on_an_incline_stays_below_tan_theta_mu_and_slides_above_it(angl
     assert res.obstacles[0].gap.min() > -20 * static
 
 
+def block_across(angle, length=0.02, width=0.01, height=0.005, divisions=(4, 2, 1)):
+    """The block rotated about Z by `angle` so that its bottom lies on the slope Y = −X tan θ,
+    its axis (Z) level and across the slope."""
+    beam = es.Beam(length=length, width=width, height=height, divisions=divisions)
+    c, s = np.cos(angle), np.sin(angle)
+    body = es.HexMesh(beam.nodes @ np.array([[c, s, 0], [-s, c, 0], [0, 0, 1]]).T, beam.elements)
+    nz, nx, ny = divisions
+    body.add_face_set("bottom", [(e, 2) for e in range(nz * nx)])
+    return body
+
+
+@pytest.mark.validation
+@pytest.mark.parametrize("across", [False, True], ids=["along", "across"])
+def test_body_frame_friction_on_a_slope_takes_the_coefficient_of_the_slide(across, record_validation):
+    # Coefficients forward : backward : lateral = 0.1 : 0.2 : 0.3 on a 30° slope. Along: the
+    # block's axis points up the slope, it slides tail-ward, a = g (sin θ − μ_backward cos θ);
+    # across: its axis is level, it slides sideways, a = g (sin θ − μ_lateral cos θ).
+    angle = np.radians(30)
+    coefficients = {"forward": 0.1, "backward": 0.2, "lateral": 0.3}
+    if across:
+        body, down = block_across(angle), np.array([np.cos(angle), -np.sin(angle), 0.0])
+        slope = es.HalfSpace(normal=(np.sin(angle), np.cos(angle), 0.0), face_set="bottom", **coefficients)
+    else:
+        body, down = block_on(angle), -np.array([0.0, np.sin(angle), np.cos(angle)])
+        slope = es.Incline(angle, face_set="bottom", **coefficients)
+    mu = coefficients["lateral" if across else "backward"]
+    res = es.Simulation(body, MATERIAL, floor=None, gravity=G, obstacles=[slope]).run(t_end=0.2,
+                                                                                      output_interval=0.005)
+    s = (res.com - res.com[0]) @ down
+    late = res.time >= 0.02
+    a = 2 * np.polyfit(res.time[late], s[late], 2)[0]
+    record_validation(f"incline.body_frame_{'lateral' if across else 'backward'}_acceleration", a,
+                      reference=G * (np.sin(angle) - mu * np.cos(angle)), tolerance=0.01, relation="rel",
+                      unit="m/s²")
+
+
 @pytest.mark.validation
 def test_a_drop_onto_a_frictionless_slope_does_not_tunnel_and_keeps_the_momentum_along_it(record_validation):
     angle = np.radians(20)
@@ -129,6 +165,8 @@ def test_a_peg_props_a_cantilever_with_the_reaction_5F_over_16(record_validation
     (lambda: es.Terrain([0, 1], [0, 1], lambda x, z: 1 / 0), "the terrain callable failed"),
     (lambda: es.Terrain([0, 1], [0, 1], np.zeros((3, 2))), "shape"),
     (lambda: es.HalfSpace(normal=(0, 0)), "normal"),
+    (lambda: es.Incline(0.2, lateral=-0.5), "lateral"),
+    (lambda: es.Incline(0.2, forward=0.3, form="sideways"), "sideways"),
 ])
 def test_bad_obstacles_are_named_errors_before_the_state_moves(make, message):
     beam = es.Beam(length=0.1, width=0.005, height=0.005, divisions=(10, 1, 1))

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "elastoslide/contact/penalty_stiffness.hpp"
+#include "elastoslide/contact/symmetric_damping.hpp"
 #include "elastoslide/error.hpp"
 #include "elastoslide/mesh/boundary_faces.hpp"
 #include "elastoslide/mesh/face_quadrature.hpp"
@@ -17,6 +18,10 @@ void ObstacleSpec::validate() const {
   require(std::isfinite(contact_stiffness) && contact_stiffness >= 0,
           "an obstacle's contact_stiffness must be finite and >= 0 [Pa/m] (0: the default)");
   require(!face_set.empty(), "an obstacle needs the face set of the body that may touch it");
+  if (body_frame) {
+    body_frame->validate();
+    require(mu == 0, "an obstacle takes mu or body-frame coefficients (forward, backward, lateral), not both");
+  }
 }
 
 std::vector<Face> contact_faces(const HexMesh& mesh, const std::string& face_set) {
@@ -57,6 +62,7 @@ ObstacleContact::ObstacleContact(const Model& model, ObstacleSpec spec, Scalar w
         slots[3 * i + j] = eq[i] >= 0 && eq[j] >= 0 ? model.assembler().find_slot(eq[i], eq[j]) : -1;
     slots_.push_back(slots);
   }
+  if (spec_.body_frame) axes_ = nodal_axis_stencils(mesh, nodes_);
   const std::size_t nc = nodes_.size();
   share_ = weight / nc;
   lagged_normal_.assign(nc, 0);
@@ -81,15 +87,28 @@ ObstacleContact::Normal ObstacleContact::normal(const NodeArray& u, std::size_t 
           k * (d.gradient * d.gradient.transpose() + d.value * d.hessian)};
 }
 
-ObstacleContact::Friction ObstacleContact::friction(Scalar normal_force, const Vec3& direction, const Vec3& v) const {
-  if (spec_.mu == 0 || normal_force <= 0) return {Vec3::Zero(), Mat3::Zero()};
-  // A basis of the tangent plane: any, the isotropic law being invariant under its rotation.
+ObstacleContact::Friction ObstacleContact::friction(Scalar normal_force, const Vec3& direction, const Vec3& v,
+                                                    const NodeArray& u, std::size_t c) const {
+  if (normal_force <= 0 || (!spec_.body_frame && spec_.mu == 0)) return {Vec3::Zero(), Mat3::Zero()};
+  // A basis of the tangent plane: any, the laws being invariant under its rotation.
   const Vec3 helper = std::abs(direction[0]) < 0.9 ? Vec3::UnitX() : Vec3::UnitZ();
   Eigen::Matrix<Scalar, 3, 2> t;
   t.col(0) = direction.cross(helper).normalized();
   t.col(1) = direction.cross(t.col(0));
-  const RegularizedDirection phi = regularized_direction(spec_.law, t.transpose() * v, spec_.epsilon);
-  const Scalar scale = spec_.mu * normal_force;
+  const Vec2 slip = t.transpose() * v;
+  if (spec_.body_frame) {
+    const Vec3 axis = axes_[c].axis(model_.mesh().nodes, u);
+    const Vec2 along = t.transpose() * axis;
+    // An axis normal to the surface (a section pressed flat on it) slides across the body
+    // whichever way it slides: the lateral coefficient, isotropic.
+    if (along.norm() > 1e-6 * axis.norm()) {
+      const BodyFrameFriction f =
+          body_frame_friction(spec_.law, spec_.form, *spec_.body_frame, normal_force, spec_.epsilon, slip, along);
+      return {t * f.force, t * positive_symmetric_part(f.damping) * t.transpose()};
+    }
+  }
+  const RegularizedDirection phi = regularized_direction(spec_.law, slip, spec_.epsilon);
+  const Scalar scale = (spec_.body_frame ? spec_.body_frame->lateral : spec_.mu) * normal_force;
   return {-scale * t * phi.value, scale * t * phi.derivative * t.transpose()};
 }
 
@@ -113,7 +132,7 @@ void ObstacleContact::add_forces(const NodeArray& u, const VecX& v, VecX& residu
     evaluated_direction_[c] = n.direction;
     const Vec3 vc = velocity(v, c);
     state_changes_.record(c, state(n.gap, vc, lagged_direction_[c]));
-    const Friction f = friction(lagged_normal_[c], lagged_direction_[c], vc);
+    const Friction f = friction(lagged_normal_[c], lagged_direction_[c], vc, u, c);
     damping_[c] = f.damping;
     const Mat3 block = n.stiffness + velocity_scale * f.damping;
     const auto& eq = equations_[c];
@@ -227,7 +246,7 @@ void ObstacleContact::outputs(const NodeArray& u, const VecX& v, ObstacleSnapsho
     const Vec3 vc = velocity(v, c);
     out.gap[c] = n.gap;
     out.normal_force[c] = n.magnitude;
-    out.force.row(c) = (n.force + friction(n.magnitude, n.direction, vc).force).transpose();
+    out.force.row(c) = (n.force + friction(n.magnitude, n.direction, vc, u, c).force).transpose();
     out.contact_state[c] = static_cast<int>(state(n.gap, vc, n.direction));
   }
 }

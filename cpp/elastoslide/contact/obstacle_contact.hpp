@@ -6,29 +6,37 @@
 /// gradient g by the penalty of penalty_contact.hpp on the distance d,
 ///   f_N = −k A_a d g  (d < 0),  its tangent k A_a (g gᵀ + d ∇∇d),
 /// the gradient of the potential ½ k A_a d² (so symmetric, with the surface's curvature),
-/// evaluated on each Newton iterate. Friction is the isotropic regularized Coulomb law
-/// (regularized_coulomb.hpp) in the plane normal to the lagged normal n̄_a, with the lagged
+/// evaluated on each Newton iterate. Friction is the regularized Coulomb law
+/// (regularized_coulomb.hpp), isotropic or in the body frame (anisotropic_friction.hpp, the
+/// body's axis F e_Z at the node, nodal_axis.hpp, projected on the plane), in the plane
+/// normal to the lagged normal n̄_a, with the lagged
 /// normal force N̄_a: both from the step's start, then from a solve's solution, the step
 /// solved again until they stay (Incremental Potential Contact's lagged friction, Li et al.,
 /// ACM TOG 39(4) 2020, §5), so that within a solve friction depends on the velocity alone
 /// and its damping μ N̄ T ∂Φ Tᵀ (T the lagged tangent basis) is symmetric positive
 /// semi-definite: the step matrix stays symmetric and Newton has no active set in the
-/// friction. The normal force's work is booked as external work, as the floor's.
+/// friction. Body-frame friction's damping enters Newton's matrix by its positive
+/// semi-definite symmetric part and without the axis's turn (symmetric_damping.hpp, as on
+/// the floor by default), on the exact residual. The normal force's work is booked as
+/// external work, as the floor's.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "elastoslide/contact/anisotropic_friction.hpp"
 #include "elastoslide/contact/contact.hpp"
 #include "elastoslide/contact/contact_state_changes.hpp"
 #include "elastoslide/contact/obstacle.hpp"
+#include "elastoslide/mesh/nodal_axis.hpp"
 
 namespace elastoslide {
 
 /// An obstacle with its friction and the body's face set that may touch it.
 struct ObstacleSpec {
   std::shared_ptr<const Obstacle> obstacle;
-  Scalar mu = 0;          ///< friction coefficient [-]
+  Scalar mu = 0;          ///< friction coefficient [-] (isotropic)
   Scalar epsilon = 1e-4;  ///< regularization speed ε [m/s]
   FrictionLaw law = FrictionLaw::paper;
   /// Penalty stiffness k [Pa/m]; 0: penalty_stiffness.hpp's default on the face set.
@@ -36,6 +44,10 @@ struct ObstacleSpec {
   /// The body's faces that may touch it: a face set of the mesh, or "boundary" (the
   /// default, unless the mesh has a set of that name): the whole surface.
   std::string face_set = "boundary";
+  /// Body-frame coefficients (forward along the body's axis F e_Z, backward, lateral),
+  /// instead of mu; `form` as the floor's.
+  std::optional<FrictionCoefficients> body_frame;
+  AnisotropicForm form = AnisotropicForm::direction;
   /// InputError naming the parameter for a missing obstacle, μ not finite and ≥ 0, ε not
   /// finite and > 0, k not finite and ≥ 0, or an empty face set name.
   void validate() const;
@@ -111,13 +123,15 @@ private:
     Mat3 stiffness;
   };
   Normal normal(const NodeArray& u, std::size_t c) const;
-  /// Friction −μ N Φ_ε(Tᵀ v) mapped back (T the basis of the plane normal to `direction`),
-  /// and its damping −∂f/∂v.
+  /// Friction in the plane normal to `direction` (basis T): −μ N Φ_ε(Tᵀ v) mapped back, or
+  /// the body-frame law with the axis Tᵀ F e_Z of point c at u; its damping −∂f/∂v (the
+  /// body-frame law's positive semi-definite symmetric part).
   struct Friction {
     Vec3 force;
     Mat3 damping;
   };
-  Friction friction(Scalar normal_force, const Vec3& direction, const Vec3& v) const;
+  Friction friction(Scalar normal_force, const Vec3& direction, const Vec3& v, const NodeArray& u,
+                    std::size_t c) const;
   Vec3 velocity(const VecX& v, std::size_t c) const;
   ContactState state(Scalar gap, const Vec3& v, const Vec3& direction) const;
   /// The lagged N̄ and n̄ to those of the accepted state.
@@ -130,6 +144,7 @@ private:
   std::vector<std::array<Index, 3>> equations_;  // free equations of (X, Y, Z) per point (−1: held)
   std::vector<std::array<Index, 9>> slots_;      // tangent slots of the 3×3 blocks (−1: held)
   std::vector<Scalar> stiffness_;                // k A_a [N/m]
+  std::vector<AxisStencil> axes_;                 // F e_Z per point (body-frame friction only)
   // Per point: the lagged N̄ and n̄ friction takes, those of the last add_forces() and of
   // the accepted state, with its normal force vector (for the work).
   std::vector<Scalar> lagged_normal_, evaluated_normal_, accepted_normal_;

@@ -19,7 +19,15 @@ class Obstacle:
     Parameters
     ----------
     mu : float
-        Friction coefficient μ ≥ 0 between the obstacle and the body (0: frictionless).
+        Friction coefficient μ ≥ 0 between the obstacle and the body (0: frictionless);
+        the default of ``forward``, ``backward`` and ``lateral``.
+    forward, backward, lateral : float, optional
+        Body-frame coefficients ≥ 0 (as :class:`~elastoslide.RoughPlane`'s): friction then
+        acts along the body's axis F e_Z projected on the obstacle's tangent plane (head-ward
+        ``forward``, tail-ward ``backward``) and across it (``lateral``). Where the axis is
+        normal to the surface, every slide is across the body: ``lateral``, isotropic.
+    form : {"direction", "per_axis"}
+        The body-frame law's form (as the floor's).
     epsilon : float
         Regularization speed ε [m/s] > 0 of the friction law (as on the floor).
     law : {"paper", "smooth"}
@@ -35,13 +43,20 @@ class Obstacle:
     """
 
     def __init__(self, mu: float = 0.0, epsilon: float = 1e-4, law: str = "paper",
-                 contact_stiffness: float = 0.0, face_set: str = "boundary"):
+                 contact_stiffness: float = 0.0, face_set: str = "boundary", forward: float | None = None,
+                 backward: float | None = None, lateral: float | None = None, form: str = "direction"):
         self.mu, self.epsilon = real(mu, "mu"), real(epsilon, "epsilon")
-        self.law, self.face_set = word(law, "law"), word(face_set, "face_set")
+        self.law, self.face_set, self.form = word(law, "law"), word(face_set, "face_set"), word(form, "form")
         self.contact_stiffness = real(contact_stiffness, "contact_stiffness")
+        given = {name: value for name, value in (("forward", forward), ("backward", backward), ("lateral", lateral))
+                 if value is not None}
+        # (forward, backward, lateral), each defaulting to mu; None: isotropic μ.
+        self.body_frame = tuple(real(given.get(name, self.mu), name) for name in ("forward", "backward", "lateral")
+                                ) if given else None
         self._shape = self._make_shape()
-        self._spec = _core.ObstacleSpec(obstacle=self._shape, mu=self.mu, epsilon=self.epsilon, law=self.law,
-                                        contact_stiffness=self.contact_stiffness, face_set=self.face_set)
+        self._spec = _core.ObstacleSpec(obstacle=self._shape, mu=0.0 if given else self.mu, epsilon=self.epsilon,
+                                        law=self.law, contact_stiffness=self.contact_stiffness,
+                                        face_set=self.face_set, body_frame=self.body_frame, form=self.form)
 
     def _make_shape(self):
         raise NotImplementedError
@@ -58,6 +73,9 @@ class Obstacle:
         raise NotImplementedError
 
     def _friction_repr(self) -> str:
+        if self.body_frame:
+            forward, backward, lateral = self.body_frame
+            return f"forward={forward}, backward={backward}, lateral={lateral}, face_set={self.face_set!r}"
         return f"mu={self.mu}, face_set={self.face_set!r}"
 
 
