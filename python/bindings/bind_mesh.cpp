@@ -54,7 +54,15 @@ void define_mesh(py::module_& m) {
           py::arg("name"), py::arg("faces"))
       .def(
           "boundary_faces", [](const HexMesh& h) { return face_node_ids(h, boundary_faces(h)); },
-          "(F, 4) node ids of the faces no two elements share, counter-clockwise seen from outside.");
+          "(F, 4) node ids of the faces no two elements share, counter-clockwise seen from outside.")
+      .def(
+          "boundary_face_elements",
+          [](const HexMesh& h) {
+            std::vector<Index> out;
+            for (const Face& f : boundary_faces(h)) out.push_back(f.element);
+            return out;
+          },
+          "(F,) the element of each boundary face, in boundary_faces' order.");
 
   m.def("make_beam_mesh", &make_beam_mesh, py::arg("length"), py::arg("width"), py::arg("height"), py::arg("nz"),
         py::arg("nx"), py::arg("ny"),

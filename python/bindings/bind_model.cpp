@@ -87,6 +87,12 @@ void define_model(py::module_& m) {
           },
           py::arg("displacement"), "(Green strain, Cauchy stress [Pa]) per element, (E, 6) Voigt xx yy zz xy yz zx.")
       .def(
+          "element_von_mises",
+          [](const Model& model, const py::handle& u) {
+            return model.element_von_mises(to_node_array(u, "displacement"));
+          },
+          py::arg("displacement"), "Von Mises stress √(3 J₂) of each element's Cauchy stress (E,) [Pa].")
+      .def(
           "nodal_residual",
           [](const Model& model, const py::handle& u, const LoadState& loads) {
             return model.nodal_residual(to_node_array(u, "displacement"), loads);

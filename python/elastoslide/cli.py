@@ -53,7 +53,7 @@ def main(argv=None) -> int:
     plot = commands.add_parser("plot", help="redraw the figures of a run directory")
     plot.add_argument("directory", type=Path)
     plot.add_argument("--3d", dest="three_d", action="store_true",
-                      help="also the 3D views: view_3d.png, view_3d_contact_state.png, view_3d.gif")
+                      help="also the 3D views: view_3d.png, view_3d_stress.png, view_3d_contact_state.png, view_3d.gif")
     optimize = commands.add_parser("optimize", help="optimize a control problem (see examples/control_*.toml)")
     optimize.add_argument("problem", type=Path, help="problem file: a run configuration with a [control] table")
     optimize.add_argument("--out", type=Path, required=True, help="optimization directory (created)")
@@ -163,14 +163,17 @@ def plot_case(directory, three_d: bool = False) -> None:
 
 def draw_3d(config, results, out: Path) -> list[Path]:
     """The 3D views of a run with its obstacles: ``view_3d.png`` (the body at the end,
-    coloured by speed), ``view_3d_contact_state.png`` (its contact points, when it has any)
-    and ``view_3d.gif`` (the motion, coloured by speed; with two outputs or more)."""
+    coloured by speed), ``view_3d_stress.png`` (by von Mises stress),
+    ``view_3d_contact_state.png`` (its contact points, when it has any) and ``view_3d.gif``
+    (the motion, coloured by speed; with two outputs or more)."""
     from .output.plots import save_figure
     from .output.view_3d import animate_3d, plot_3d
 
     magnify, floor = config.output["magnify"], len(results.contact_nodes) > 0
     world = {"floor": floor, "surfaces": config.obstacles, "magnify": magnify}
-    written = [save_figure(plot_3d(results, **world), out / "view_3d.png")]
+    written = [save_figure(plot_3d(results, **world), out / "view_3d.png"),
+               save_figure(plot_3d(results, color_by="stress", material=config.material,
+                                   element=config.simulation["element"], **world), out / "view_3d_stress.png")]
     if floor or results.obstacles:
         written.append(save_figure(plot_3d(results, color_by="contact_state", **world),
                                    out / "view_3d_contact_state.png"))

@@ -20,13 +20,14 @@ using elastoslide::testing::relative_error;
 namespace {
 
 // ∇d and ∇∇d at x against central differences of d and of ∇d (step 1e-6 of the 1e-2 m
-// scale: truncation ~1e-8 relative, round-off ~1e-10): 1e-6 relative.
+// scale: truncation ~1e-8 relative, round-off ~1e-10): 1e-6 relative; value() against d.
 void expect_consistent(const Obstacle& o, const Vec3& x) {
   const auto value = [&](const Eigen::VectorXd& p) {
     return Eigen::VectorXd::Constant(1, o.distance(Vec3(p)).value);
   };
   const auto gradient = [&](const Eigen::VectorXd& p) { return Eigen::VectorXd(o.distance(Vec3(p)).gradient); };
   const Distance d = o.distance(x);
+  EXPECT_NEAR(o.value(x), d.value, 1e-15) << "value() is distance()'s d: " << o.describe();
   const Eigen::MatrixXd g = fd_jacobian(value, x, 1e-8);
   EXPECT_LT(relative_error(d.gradient.transpose(), g), 1e-6) << o.describe() << " at " << x.transpose();
   const Eigen::MatrixXd h = fd_jacobian(gradient, x, 1e-8);

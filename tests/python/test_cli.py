@@ -95,7 +95,7 @@ def test_plot_redraws_a_run_directory(run_dir):
 def test_plot_3d_writes_the_3d_views(run_dir):
     out, results = run_dir
     assert cli.main(["plot", str(out), "--3d"]) == 0
-    for name in ("view_3d", "view_3d_contact_state"):
+    for name in ("view_3d", "view_3d_stress", "view_3d_contact_state"):
         with Image.open(out / f"{name}.png") as image:
             assert image.size == (1200, 800) and np.asarray(image.convert("L")).std() > 0
     with Image.open(out / "view_3d.gif") as gif:

@@ -10,7 +10,6 @@ import pytest
 from elastoslide.config import load_config
 
 PRESET = Path(__file__).resolve().parents[2] / "examples" / "peg_array.toml"
-G = 9.81
 
 
 def run(config, t_end):
@@ -31,7 +30,7 @@ def test_pegs_let_a_muscle_wave_move_the_body_on_a_near_frictionless_floor(recor
     # through them. From the end of the envelope's ramp (0.25 s) the body locks onto the
     # wave within 0.2 s; over t = 0.45–0.7 s (half a period: the gates repeat every half
     # wavelength) it moves at λ/T = 0.1 m/s (measured 0.1003; the preset's 0.1001 over
-    # t = 0.5–1.5 s). Bound: half of it. 12 s on an idle machine, 30 s loaded.
+    # t = 0.5–1.5 s). Bound: half of it. Both runs: 25 s of CPU time.
     config = load_config(PRESET)
     wave = config.source["loads"][0]["moment"]
     wave_speed = abs(wave["wavelength"]) / wave["period"]
@@ -40,14 +39,14 @@ def test_pegs_let_a_muscle_wave_move_the_body_on_a_near_frictionless_floor(recor
     with_pegs = head_ward_speed(res, 0.45)
     record_validation("peg_array.speed_with_pegs", with_pegs, tolerance=0.5 * wave_speed, relation="above",
                       unit="m/s")
-    print('speed', with_pegs, 'min gap', min(peg.gap.min() for peg in res.obstacles), 'max X', abs(res.positions[:, :, 0]).max())
     # No peg lets the body through: the deepest penetration stays below a hundredth of the
-    # clearance (0.75 mm).
+    # clearance (0.75 mm; measured 0.3 µm).
     assert min(peg.gap.min() for peg in res.obstacles) > -7.5e-6
+    # It stays in the corridor: its CoM within 1 mm of the axis (measured 0.4 mm).
+    assert np.abs(res.com[:, 0]).max() < 1e-3
     # Without the pegs: the same wave on the same floor, over the same interval (measured
     # −0.8 mm/s, the preset's −0.8 mm/s over 0.5–1.5 s: 0.8 % of the speed with them).
     config.obstacles = []
     without_pegs = head_ward_speed(run(config, t_end=0.7), 0.45)
-    print('without', without_pegs)
     record_validation("peg_array.speed_ratio_without_pegs", abs(without_pegs) / with_pegs, tolerance=0.1,
                       unit="of the speed with the pegs")

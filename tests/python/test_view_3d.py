@@ -43,6 +43,9 @@ def test_boundary_faces_of_a_beam_are_its_skin_facing_out():
     normals = np.cross(x[:, 2] - x[:, 0], x[:, 3] - x[:, 1])
     outward = np.einsum("fk,fk->f", normals, x.mean(axis=1) - beam.nodes.mean(axis=0))
     assert (outward > 0).all()
+    # Each face's element holds its 4 nodes.
+    elements = beam.elements[beam.boundary_face_elements()]
+    assert all(set(face) <= set(element) for face, element in zip(faces, elements))
 
 
 def test_png_has_the_requested_size_and_shows_the_body(run, tmp_path):
@@ -139,7 +142,7 @@ def test_a_bad_surface_is_a_value_error_naming_it(run, surface, message):
 
 
 @pytest.mark.parametrize("arguments, message", [
-    ({"color_by": "stress"}, "color_by must be one of 'speed', 'contact_state', 'none', got 'stress'"),
+    ({"color_by": "strain"}, "color_by must be one of 'speed', 'stress', 'contact_state', 'none', got 'strain'"),
     ({"time": 0.7}, "times [0.7] lie outside the run [0, 0.05] s"),
     ({"time": "end"}, "time must be an instant [s] within the run, got 'end'"),
     ({"size": (640, 10)}, "size must be (width, height) in pixels"),
@@ -176,3 +179,21 @@ def test_results_that_cannot_be_drawn_say_why(run):
     floating = dataclasses.replace(run, contact_nodes=np.zeros(0, np.int64))
     with pytest.raises(ValueError, match="no contact points"):
         plot_3d(floating, color_by="contact_state")
+
+
+def test_stress_colours_are_the_elements_von_mises_stress_from_the_core(run):
+    # A face's colour is its element's √(3 J₂) of the Cauchy stress the core gives ParaView
+    # (element_strain_stress), through the colour bar's scale.
+    material = es.StVenantKirchhoff(young=1.7e8, poisson=0.48, density=1.7e3)  # the run's
+    k = len(run.time) - 1
+    figure = plot_3d(run, color_by="stress", material=material)
+    _, cauchy = es._core.Model(BODY._mesh, material, "stabilized", [], []).element_strain_stress(run.displacements[k])
+    s = np.asarray(cauchy)
+    von_mises = np.sqrt(0.5 * ((s[:, 0] - s[:, 1])**2 + (s[:, 1] - s[:, 2])**2 + (s[:, 2] - s[:, 0])**2)
+                        + 3 * (s[:, 3:]**2).sum(axis=1))
+    per_face = von_mises[BODY.boundary_face_elements()]
+    assert per_face.max() > 0
+    expected = colormaps[view_3d.SPEED_COLOURS](per_face / per_face.max())
+    np.testing.assert_allclose(rows_sorted(body_collection(figure).get_facecolor()), rows_sorted(expected), atol=1e-12)
+    with pytest.raises(ValueError, match="material"):
+        plot_3d(run, color_by="stress")

@@ -11,7 +11,8 @@ class HalfSpace final : public Obstacle {
 public:
   /// InputError for a non-finite point or a zero or non-finite normal (normalized here).
   HalfSpace(const Vec3& point, const Vec3& normal);
-  Distance distance(const Vec3& x) const override { return {normal_.dot(x - point_), normal_, Mat3::Zero()}; }
+  Distance distance(const Vec3& x) const override { return {value(x), normal_, Mat3::Zero()}; }
+  Scalar value(const Vec3& x) const override { return normal_.dot(x - point_); }
   std::string describe() const override;
   const Vec3& point() const { return point_; }
   const Vec3& normal() const { return normal_; }

@@ -24,6 +24,9 @@ class Obstacle {
 public:
   virtual ~Obstacle() = default;
   virtual Distance distance(const Vec3& x) const = 0;
+  /// d alone: what a contact point off the obstacle needs, asked of every point every
+  /// residual (cheaper than distance() where a shape says so).
+  virtual Scalar value(const Vec3& x) const { return distance(x).value; }
   /// What it is and where, for messages ("the peg at X = 0.02 m, Z = 0.05 m of radius ...").
   virtual std::string describe() const = 0;
 };

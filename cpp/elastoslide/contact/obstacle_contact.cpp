@@ -74,6 +74,11 @@ ObstacleContact::ObstacleContact(const Model& model, ObstacleSpec spec, Scalar w
   damping_.assign(nc, Mat3::Zero());
 }
 
+bool ObstacleContact::clear_of(const NodeArray& u, std::size_t c) const {
+  const Index n = nodes_[c];
+  return spec_.obstacle->value(model_.mesh().nodes.row(n).transpose() + u.row(n).transpose()) > 0;
+}
+
 ObstacleContact::Normal ObstacleContact::normal(const NodeArray& u, std::size_t c) const {
   const Index n = nodes_[c];
   const Vec3 x = model_.mesh().nodes.row(n).transpose() + u.row(n).transpose();
@@ -127,6 +132,13 @@ ContactState ObstacleContact::state(Scalar gap, const Vec3& v, const Vec3& direc
 void ObstacleContact::add_forces(const NodeArray& u, const VecX& v, VecX& residual, SparseMatrix* tangent,
                                  Scalar tangent_scale, Scalar velocity_scale, bool, VecX* friction_out) {
   for (std::size_t c = 0; c < nodes_.size(); ++c) {
+    if (lagged_normal_[c] == 0 && clear_of(u, c)) {
+      // Off the obstacle with no lagged friction, as most of a face set mostly is: no force.
+      evaluated_normal_[c] = 0;
+      damping_[c].setZero();
+      state_changes_.record(c, ContactState::open);
+      continue;
+    }
     const Normal n = normal(u, c);
     evaluated_normal_[c] = n.magnitude;
     evaluated_direction_[c] = n.direction;

@@ -123,6 +123,8 @@ private:
     Mat3 stiffness;
   };
   Normal normal(const NodeArray& u, std::size_t c) const;
+  /// Whether point c at u is off the obstacle (d > 0).
+  bool clear_of(const NodeArray& u, std::size_t c) const;
   /// Friction in the plane normal to `direction` (basis T): −μ N Φ_ε(Tᵀ v) mapped back, or
   /// the body-frame law with the axis Tᵀ F e_Z of point c at u; its damping −∂f/∂v (the
   /// body-frame law's positive semi-definite symmetric part).

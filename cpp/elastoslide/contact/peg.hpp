@@ -6,6 +6,8 @@
 /// ∇∇d = (P − e eᵀ)/ρ, P the projection onto the X–Z plane: the curvature of the surface
 /// seen from the point.
 
+#include <cmath>
+
 #include "elastoslide/contact/obstacle.hpp"
 
 namespace elastoslide {
@@ -15,6 +17,9 @@ public:
   /// InputError for a non-finite centre or a radius not finite and > 0.
   Peg(Scalar x, Scalar z, Scalar radius);
   Distance distance(const Vec3& x) const override;
+  Scalar value(const Vec3& x) const override {
+    return std::sqrt((x[0] - x_) * (x[0] - x_) + (x[2] - z_) * (x[2] - z_)) - radius_;
+  }
   std::string describe() const override;
   Scalar x() const { return x_; }
   Scalar z() const { return z_; }

@@ -218,6 +218,19 @@ void Model::element_strain_stress(const NodeArray& displacement,
       material_);
 }
 
+VecX Model::element_von_mises(const NodeArray& displacement) const {
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 6, Eigen::RowMajor> green, cauchy;
+  element_strain_stress(displacement, green, cauchy);
+  VecX out(cauchy.rows());
+  for (Index e = 0; e < cauchy.rows(); ++e) {
+    const auto& s = cauchy.row(e);  // xx yy zz xy yz zx
+    out[e] = std::sqrt(0.5 * ((s[0] - s[1]) * (s[0] - s[1]) + (s[1] - s[2]) * (s[1] - s[2]) +
+                              (s[2] - s[0]) * (s[2] - s[0])) +
+                       3 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+  }
+  return out;
+}
+
 void Model::assemble_mass(SparseMatrix& mass) const {
   VecX unused;
   assembler_.assemble(

@@ -105,6 +105,9 @@ public:
   /// element is inverted.
   void element_strain_stress(const NodeArray& displacement, Eigen::Matrix<Scalar, Eigen::Dynamic, 6, Eigen::RowMajor>& green,
                              Eigen::Matrix<Scalar, Eigen::Dynamic, 6, Eigen::RowMajor>& cauchy) const;
+  /// The von Mises stress √(3 J₂) of each element's Cauchy stress (element_strain_stress())
+  /// [Pa]: one number a field for the 3D views.
+  VecX element_von_mises(const NodeArray& displacement) const;
 
   /// Full displacement (N×3) from the free DOF vector, with the constrained DOFs
   /// taken from loads.prescribed_displacement (zero if that is empty).

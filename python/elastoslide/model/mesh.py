@@ -77,6 +77,10 @@ class HexMesh:
         body: the surface to draw. Computed by the core."""
         return np.asarray(self._mesh.boundary_faces(), dtype=np.int64)
 
+    def boundary_face_elements(self) -> np.ndarray:
+        """(F,) the element each of :meth:`boundary_faces` belongs to."""
+        return np.asarray(self._mesh.boundary_face_elements(), dtype=np.int64)
+
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.num_nodes} nodes, {self.num_elements} elements)"
 

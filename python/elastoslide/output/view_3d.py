@@ -6,9 +6,10 @@ Drawn with matplotlib's mplot3d on the Agg canvas, headless like the other figur
 the Makefile does not install; so there is one renderer, the one that always works.
 
 The plot's axes are the world's (Z, X, Y): Z along the body to the right, X lateral into the
-picture, Y up. The surface comes from the core (:meth:`elastoslide.HexMesh.boundary_faces`).
-Stress is not a colour: results hold no stress field (:meth:`Results.to_vtk` has the core
-compute each element's Cauchy stress, from the body and material, for ParaView).
+picture, Y up. The surface comes from the core (:meth:`elastoslide.HexMesh.boundary_faces`),
+and so does the stress a view can be coloured by: results hold no stress, so the core computes
+each element's von Mises stress from the displacements and the material (as
+:meth:`Results.to_vtk` computes the Cauchy stress for ParaView).
 """
 
 from __future__ import annotations
@@ -24,14 +25,17 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
+from .. import _core
 from ..model.mesh import HexMesh
 from .animation import GIF_DPI, frame_indices, gif_writer
 from .plots import (CONTACT_STATE_COLOURS, DPI, check_magnify, check_results, house_style, new_figure,
                     output_indices, time_label)
 from .results import CONTACT_STATES
 
-# What a 3D view can be coloured by: node speed |v|, the contact points' states, or nothing.
-COLOR_FIELDS = ("speed", "contact_state", "none")
+# What a 3D view can be coloured by: node speed |v|, the elements' von Mises stress, the
+# contact points' states, or nothing; the first two with a colour bar of this label.
+SCALAR_FIELDS = {"speed": "speed $|v|$ [m/s]", "stress": "von Mises stress [Pa]"}
+COLOR_FIELDS = (*SCALAR_FIELDS, "contact_state", "none")
 BODY_COLOUR = "#5b8fc7"
 FLOOR_COLOUR = "0.8"
 SURFACE_COLOUR = "#b9a88f"
@@ -66,6 +70,8 @@ class BodySurface:
     ----------
     faces : (F, 4) ndarray of int
         Node ids of the boundary faces, counter-clockwise seen from outside (from the core).
+    face_elements : (F,) ndarray of int
+        The element of each face.
     nodes : (T, N, 3) ndarray
         Magnified node positions [m] at each output, world axes (X, Y, Z).
     """
@@ -77,7 +83,8 @@ class BodySurface:
             raise ValueError("results hold no mesh connectivity (Results.elements is empty): a 3D view needs "
                              "the results of a run or its results.h5, which store the elements")
         reference = results.positions[0] - results.displacements[0]
-        self.faces = HexMesh(reference, elements).boundary_faces()
+        self.mesh = HexMesh(reference, elements)
+        self.faces, self.face_elements = self.mesh.boundary_faces(), self.mesh.boundary_face_elements()
         self.nodes = reference[None] + check_magnify(magnify) * np.asarray(results.displacements)
 
     def quads(self, k: int) -> np.ndarray:
@@ -126,8 +133,11 @@ class View3D:
     :meth:`show` moves the body to another output (the animation's frames)."""
 
     def __init__(self, results, indices, color_by, surfaces, floor, magnify, size, dpi,
-                 elevation, azimuth, title):
+                 elevation, azimuth, title, material=None, element="stabilized"):
         self.results, self.color_by = results, check_color_by(color_by)
+        if color_by == "stress" and material is None:
+            raise ValueError("color_by='stress' needs the body's material (material=...): results hold no stress, "
+                             "the core computes it from the displacements")
         width, height = check_size(size)
         if color_by == "contact_state" and len(results.contact_nodes) == 0 and not results.obstacles:
             raise ValueError("color_by='contact_state': the results have no contact points (a floating body)")
@@ -169,13 +179,13 @@ class View3D:
             wall.set_pane_color((1.0, 1.0, 1.0, 0.0))
         self.body = Poly3DCollection(self.surface.quads(indices[0]), edgecolor="0.2", linewidth=0.25, zorder=2)
         ax.add_collection3d(self.body)
-        self.speeds = np.linalg.norm(np.asarray(results.velocities), axis=2)
         self.points = None
-        if self.color_by == "speed":
-            self.norm = Normalize(0.0, max(float(self.speeds[indices].max()), 1e-300))
+        if self.color_by in SCALAR_FIELDS:
+            self.values, top = face_values(results, self.surface, indices, self.color_by, material, element)
+            self.norm = Normalize(0.0, max(top, 1e-300))
             self.colours = colormaps[SPEED_COLOURS]
             bar = figure.colorbar(ScalarMappable(self.norm, self.colours), ax=ax, shrink=0.6, pad=0.08)
-            bar.set_label("speed $|v|$ [m/s]")
+            bar.set_label(SCALAR_FIELDS[self.color_by])
         else:
             self.body.set_facecolor(to_rgba(BODY_COLOUR, 0.35 if self.color_by == "contact_state" else 1.0))
         if self.color_by == "contact_state":
@@ -189,9 +199,8 @@ class View3D:
     def show(self, k: int) -> None:
         """Draw the body at output `k`."""
         self.body.set_verts(self.surface.quads(k))
-        if self.color_by == "speed":
-            # A face's colour is the mean speed of its 4 nodes.
-            self.body.set_facecolor(self.colours(self.norm(self.speeds[k][self.surface.faces].mean(axis=1))))
+        if self.color_by in SCALAR_FIELDS:
+            self.body.set_facecolor(self.colours(self.norm(self.values[k])))
         if self.color_by == "contact_state":
             # Drawn over the (translucent) body, the contact points being on its underside;
             # new each frame (mplot3d has no public setter of a scatter's 3D positions).
@@ -204,6 +213,19 @@ class View3D:
                                           facecolors=[s["markerfacecolor"] for s in styles],
                                           edgecolors=[s["markeredgecolor"] for s in styles])
         self.clock.set_text(time_label(self.results.time[k]))
+
+
+def face_values(results, surface, indices, field, material, element) -> tuple[dict, float]:
+    """Output index -> (F,) value of `field` on each boundary face: the mean speed of its 4
+    nodes [m/s], or its element's von Mises stress [Pa] (the core's, at the displacements);
+    and the colour scale's top: the fastest node's speed, resp. the largest face value."""
+    if field == "speed":
+        speeds = np.linalg.norm(np.asarray(results.velocities), axis=2)
+        return {k: speeds[k][surface.faces].mean(axis=1) for k in indices}, float(speeds[indices].max())
+    model = _core.Model(surface.mesh._mesh, material, element, [], [])
+    values = {k: np.asarray(model.element_von_mises(results.displacements[k]))[surface.face_elements]
+              for k in indices}
+    return values, max(float(v.max()) for v in values.values())
 
 
 def contact_points(results, k: int) -> tuple[np.ndarray, np.ndarray]:
@@ -238,14 +260,16 @@ def floor_grid(low, high) -> Line3DCollection:
 
 
 def _title(title, color_by, magnify) -> str:
-    what = {"speed": "coloured by speed", "contact_state": "contact state", "none": ""}[color_by]
+    what = {"speed": "coloured by speed", "stress": "von Mises stress", "contact_state": "contact state",
+            "none": ""}[color_by]
     parts = [title] + [what] * bool(what) + [f"displacements ×{magnify:g}"] * (magnify != 1)
     return ", ".join(parts)
 
 
 @house_style
 def plot_3d(results, time=None, color_by: str = "speed", surfaces=(), floor: bool = True, magnify: float = 1.0,
-            size=(1200, 800), elevation: float = 25.0, azimuth: float = -60.0, title: str = "Body"):
+            size=(1200, 800), elevation: float = 25.0, azimuth: float = -60.0, title: str = "Body",
+            material=None, element: str = "stabilized"):
     """The deformed body in 3D at one output, over the floor Y = 0, coloured by a field.
 
     Parameters
@@ -254,11 +278,13 @@ def plot_3d(results, time=None, color_by: str = "speed", surfaces=(), floor: boo
         With its mesh connectivity (``Results.elements``: a run's results or its file).
     time : float, optional
         Instant [s] within the run: the nearest output is drawn (default: the last).
-    color_by : {"speed", "contact_state", "none"}
+    color_by : {"speed", "stress", "contact_state", "none"}
         ``"speed"``: each boundary face by the mean node speed ``|v|`` [m/s] of its corners
-        (the velocities the results hold), with a colour bar; ``"contact_state"``: the
-        contact points (on the body's underside, drawn over the translucent body) open
-        (hollow), stick or slip; ``"none"``: one colour.
+        (the velocities the results hold), with a colour bar; ``"stress"``: each face by its
+        element's von Mises stress [Pa] at its mean deformation gradient (computed by the
+        core; needs `material`); ``"contact_state"``: the floor's contact points (on the
+        body's underside, drawn over the translucent body) open (hollow), stick or slip, and
+        the obstacles' closed points; ``"none"``: one colour.
     surfaces : sequence, optional
         Extra world surfaces (terrain, obstacles): objects with a method
         ``world_surface(extent)`` returning ``(vertices (V, 3), triangles (T, 3))`` in world
@@ -273,6 +299,8 @@ def plot_3d(results, time=None, color_by: str = "speed", surfaces=(), floor: boo
         writes (at its 150 dpi).
     elevation, azimuth : float
         Camera angles [degrees] (matplotlib's ``view_init``).
+    material, element
+        The body's material and element technology (as for the run), for ``"stress"``.
 
     Returns
     -------
@@ -282,7 +310,8 @@ def plot_3d(results, time=None, color_by: str = "speed", surfaces=(), floor: boo
     ------
     ValueError
         A `color_by` not listed, a `time` outside the run, results without outputs or mesh
-        connectivity, ``"contact_state"`` of a body without contact points, a bad surface.
+        connectivity, ``"contact_state"`` of a body without contact points, ``"stress"``
+        without a material, a bad surface.
     """
     check_results(results)
     if time is None:
@@ -293,7 +322,7 @@ def plot_3d(results, time=None, color_by: str = "speed", surfaces=(), floor: boo
         raise ValueError(f"time must be an instant [s] within the run, got {time!r}")
     magnify = check_magnify(magnify)
     view = View3D(results, [k], color_by, surfaces, floor, magnify, size, DPI, elevation, azimuth,
-                  _title(title, check_color_by(color_by), magnify))
+                  _title(title, check_color_by(color_by), magnify), material, element)
     view.show(k)
     return view.figure
 
@@ -301,7 +330,7 @@ def plot_3d(results, time=None, color_by: str = "speed", surfaces=(), floor: boo
 @house_style
 def animate_3d(results, path, frames: int = 100, fps: float = 20.0, color_by: str = "speed", surfaces=(),
                floor: bool = True, magnify: float = 1.0, size=(800, 500), elevation: float = 25.0,
-               azimuth: float = -60.0, title: str = "Body") -> Path:
+               azimuth: float = -60.0, title: str = "Body", material=None, element: str = "stabilized") -> Path:
     """The motion of the body in 3D as an animated GIF (pillow), one frame an output.
 
     Parameters
@@ -315,8 +344,8 @@ def animate_3d(results, path, frames: int = 100, fps: float = 20.0, color_by: st
         as in :func:`~elastoslide.output.animation.animate_top_view`.
     fps : float
         Frames per second.
-    color_by, surfaces, floor, magnify, elevation, azimuth, title
-        As in :func:`plot_3d`; the speed colours share one scale over the frames.
+    color_by, surfaces, floor, magnify, elevation, azimuth, title, material, element
+        As in :func:`plot_3d`; the speed and stress colours share one scale over the frames.
     size : (int, int)
         Width and height of a frame [pixels].
 
@@ -329,7 +358,7 @@ def animate_3d(results, path, frames: int = 100, fps: float = 20.0, color_by: st
     writer = gif_writer(fps)
     magnify = check_magnify(magnify)
     view = View3D(results, indices, color_by, surfaces, floor, magnify, size, GIF_DPI, elevation, azimuth,
-                  _title(title, check_color_by(color_by), magnify))
+                  _title(title, check_color_by(color_by), magnify), material, element)
     path = Path(path)
     with writer.saving(view.figure, path, dpi=GIF_DPI):
         for k in indices:
