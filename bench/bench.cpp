@@ -34,7 +34,7 @@ namespace {
 constexpr const char* usage = "usage: elastoslide_bench [--quick] [--out FILE] [--only SECTION[,SECTION...]] "
                               "[--workloads W1[,W2...]] [--t-end SECONDS]\n"
                               "sections: kernel, assembly (with cholmod), B1 (with B1_dt_check), B1_80x4x4, "
-                              "scaling, B1_160x8x8, workloads, control; --workloads: which of W1-W9 the workloads "
+                              "scaling, B1_160x8x8, workloads, control; --workloads: which of W1-W10 the workloads "
                               "section runs (all by default); --t-end: runs them for at most this long (shortened runs for the accuracy test)";
 const std::vector<std::string> section_names{"kernel",  "assembly",   "B1",       "B1_80x4x4",
                                              "scaling", "B1_160x8x8", "workloads", "control"};

@@ -68,7 +68,20 @@ inline DynamicLoads snake_waves(const HexMesh& mesh, bool lift) {
   return loads;
 }
 
-/// W1 ... W9 by name; `quick`: a 10 x 1 x 1 mesh (W6: 20 x 2 x 2) for 0.02 s, to check the report.
+/// The peg array preset's gates (examples/peg_array.toml): a peg of radius 3 mm on each side
+/// of the straight body, 0.75 mm clear of it, at Z = 0.0125 + 0.025 k, k = 0..9.
+inline std::vector<ObstacleSpec> peg_gates() {
+  std::vector<ObstacleSpec> pegs;
+  for (int k = 0; k < 10; ++k)
+    for (const double side : {1.0, -1.0}) {
+      ObstacleSpec peg;  // the defaults: frictionless, the whole body surface
+      peg.obstacle = std::make_shared<Peg>(side * 0.00625, 0.0125 + 0.025 * k, 0.003);
+      pegs.push_back(peg);
+    }
+  return pegs;
+}
+
+/// W1 ... W10 by name; `quick`: a 10 x 1 x 1 mesh (W6: 20 x 2 x 2) for 0.02 s, to check the report.
 inline Workload make(const std::string& name, bool quick) {
   const bool fine = name == "W6";
   const HexMesh mesh = quick ? make_beam_mesh(length, width, height, fine ? 20 : 10, fine ? 2 : 1, fine ? 2 : 1)
@@ -139,6 +152,17 @@ inline Workload make(const std::string& name, bool quick) {
     w.t_end = 0.5;
     w.parameters = {{"young", 1.7e6}, {"amplitude", 2e-3}, {"wavelength", -0.1}, {"forward", 1.0},
                     {"backward", 1.5}, {"lateral", 2.0}};
+  } else if (name == "W10") {
+    w.what = "peg array preset: Neo-Hookean E = 1.7e6, muscle wave 4e-3 N m head to tail of wavelength l/2 on a "
+             "floor of mu = 0.05, through 10 gates of pegs (20 pegs of radius 3 mm, 0.75 mm clear of the body)";
+    w.material = NeoHookean(ElasticConstants(1.7e6, 0.48, rho));
+    w.loads = muscle_wave(mesh, 4e-3, -0.05);
+    w.floor = RoughPlane(0.05, 1e-4, NormalPressure::weight);
+    w.obstacles = peg_gates();
+    w.t_end = 1.0;
+    w.parameters = {{"young", 1.7e6},      {"amplitude", 4e-3},    {"period", 0.5},      {"wavelength", -0.05},
+                    {"mu", 0.05},          {"pegs", 20},           {"peg_radius", 0.003}, {"peg_x", 0.00625},
+                    {"first_gate", 0.0125}, {"gate_spacing", 0.025}, {"t_end_preset", 1.5}};
   } else {
     throw std::invalid_argument("unknown workload " + name);
   }
@@ -146,6 +170,6 @@ inline Workload make(const std::string& name, bool quick) {
   return w;
 }
 
-inline const std::vector<std::string> names{"W1", "W2", "W3", "W4", "W5", "W6", "W7", "W8", "W9"};
+inline const std::vector<std::string> names{"W1", "W2", "W3", "W4", "W5", "W6", "W7", "W8", "W9", "W10"};
 
 }  // namespace workloads

@@ -143,7 +143,7 @@ def test_workloads(report):
 
 
 def test_workloads_mirror_the_presets(report):
-    # W3, W4 and W7 are the presets as shipped: the bench's parameters are the files'.
+    # W3, W4, W7, W8 and W10 are the presets as shipped: the bench's parameters are the files'.
     from elastoslide.config import load_config
 
     examples = Path(__file__).resolve().parents[2] / "examples"
@@ -176,7 +176,18 @@ def test_workloads_mirror_the_presets(report):
     floor = lifting.source["floor"]
     assert (floor["forward"], floor["backward"], floor["lateral"]) == (w8["forward"], w8["backward"], w8["lateral"])
     assert floor["contact"] == "unilateral"
-    for preset in (program_i, gait, snake, lifting):  # the defaults, as the bench runs them
+    pegs = load_config(examples / "peg_array.toml")
+    w10 = cases["W10"]
+    assert pegs.material.young == w10["young"] and pegs.run["t_end"] == w10["t_end_preset"]
+    (wave,) = (load["moment"] for load in pegs.source["loads"])
+    assert (wave["amplitude"], wave["period"], wave["wavelength"]) == (w10["amplitude"], w10["period"],
+                                                                       w10["wavelength"])
+    assert pegs.source["floor"]["mu"] == w10["mu"] and len(pegs.obstacles) == w10["pegs"]
+    gates = sorted((side * w10["peg_x"], w10["first_gate"] + k * w10["gate_spacing"]) for k in range(10)
+                   for side in (1, -1))
+    assert np.allclose(sorted((peg.x, peg.z) for peg in pegs.obstacles), gates, rtol=0, atol=1e-15)
+    assert all(peg.radius == w10["peg_radius"] and peg.mu == 0 for peg in pegs.obstacles)
+    for preset in (program_i, gait, snake, lifting, pegs):  # the defaults, as the bench runs them
         assert set(preset.run) >= {"tolerance", "dt"} and preset.run["dt"] is None
         assert preset.run["tolerance"] == es.model.simulation.DEFAULTS.tolerance
         assert preset.simulation["integrator"] == es.model.simulation.DEFAULTS.integrator
