@@ -154,6 +154,11 @@ def workloads(r: dict) -> str:
     if m:
         out += (f"\n\nMeasured {m['date']} on {m['cpu']} ({m['nproc']} cores) with "
                 f"{m['other_processes_cores']:.2f} cores busy with other processes.")
+    for c in w["cases"]:  # a case added by a run of its own (`--workloads NAME`)
+        if "machine" in c:
+            m = c["machine"]
+            out += (f" {c['name']} was measured {m['date']} on {m['cpu']} ({m['nproc']} cores) with "
+                    f"{m['other_processes_cores']:.2f} cores busy with other processes.")
     return out
 
 
