@@ -229,3 +229,22 @@ def test_paraview_series_holds_each_obstacles_forces_on_its_points(tmp_path):
     states = np.full(beam.num_nodes, -1)
     states[contact.nodes] = contact.contact_state[-1]
     np.testing.assert_array_equal(last.point_data["obstacle_0_contact_state"], states)
+
+
+def test_a_run_on_an_obstacle_resumes_from_its_checkpoint(tmp_path):
+    # The block sliding down the 30° incline in steps of 1 ms, stopped at t = 0.02 s and
+    # resumed from the file's checkpoint to 0.04 s, against the run through: the obstacle's
+    # lagged normals restart from the checkpoint's accepted state, so the two agree to
+    # Newton's tolerance, not to round-off (measured 2.4e-10 of the travel; bound 1e-9); a
+    # floorless body's file holds its (empty) floor series and the obstacle's outputs.
+    def simulation():
+        return es.Simulation(block_on(np.radians(30)), MATERIAL, floor=None, gravity=G,
+                             obstacles=[es.Incline(np.radians(30), mu=0.3)])
+
+    full = simulation().run(t_end=0.04, dt=1e-3, output_interval=0.005)
+    simulation().run(t_end=0.02, dt=1e-3, output_interval=0.005, out=tmp_path / "first.h5")
+    rest = simulation().run(t_end=0.04, dt=1e-3, output_interval=0.005, resume=tmp_path / "first.h5")
+    assert rest.time[0] == pytest.approx(0.02) and rest.time[-1] == pytest.approx(0.04)
+    travel = np.abs(full.displacements[-1]).max()
+    assert np.abs(rest.displacements[-1] - full.displacements[-1]).max() < 1e-9 * travel
+    assert rest.obstacles[0].gap.shape == (len(rest.time), len(full.obstacles[0].nodes))

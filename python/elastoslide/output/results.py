@@ -100,7 +100,7 @@ class ResultsWriter:
         for name, (_, shape) in _SERIES.items():
             tail = shape(self.n, self.c)
             f.create_dataset(name, shape=(0,) + tail, maxshape=(None,) + tail, dtype=_dtype(name),
-                             chunks=(1,) + tail if tail else True)
+                             chunks=(1,) + tail if tail and all(tail) else True)  # no contact points: (0, ...)
         for key in ENERGY_KEYS:
             f.create_dataset(f"energy/{key}", shape=(0,), maxshape=(None,), dtype=float)
 
@@ -153,7 +153,7 @@ class ResultsWriter:
                 for name, tail in _OBSTACLE_SERIES.items():
                     shape = (len(contact["nodes"]),) + tail
                     group.create_dataset(name, shape=(0,) + shape, maxshape=(None,) + shape, dtype=_dtype(name),
-                                         chunks=(1,) + shape)
+                                         chunks=(1,) + shape if all(shape) else True)
             for name in _OBSTACLE_SERIES:
                 d = group[name]
                 d.resize((k + 1,) + d.shape[1:])
