@@ -5,12 +5,15 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "elastoslide/element/hex8.hpp"
 #include "elastoslide/error.hpp"
 #include "elastoslide/mesh/box_mesh.hpp"
+#include "input_error_message.hpp"
 
 namespace es = elastoslide;
+using elastoslide::testing::input_error_message;
 
 namespace {
 
@@ -131,23 +134,17 @@ TEST(BoxMesh, LocalAxesFollowXYZ) {
 
 TEST(BoxMesh, RejectsBadParameters) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  auto message = [](auto&& make) {
-    try {
-      make();
-    } catch (const es::InputError& error) {
-      return std::string(error.what());
-    }
-    return std::string("no throw");
-  };
-  EXPECT_NE(message([&] { es::make_beam_mesh(0.0, b, h, 1, 1, 1); }).find("length"), std::string::npos);
-  EXPECT_NE(message([&] { es::make_beam_mesh(l, -b, h, 1, 1, 1); }).find("width"), std::string::npos);
-  EXPECT_NE(message([&] { es::make_beam_mesh(l, b, nan, 1, 1, 1); }).find("height"), std::string::npos);
-  EXPECT_NE(message([&] { es::make_beam_mesh(std::numeric_limits<double>::infinity(), b, h, 1, 1, 1); }).find("length"),
+  EXPECT_NE(input_error_message([&] { es::make_beam_mesh(0.0, b, h, 1, 1, 1); }).find("length"), std::string::npos);
+  EXPECT_NE(input_error_message([&] { es::make_beam_mesh(l, -b, h, 1, 1, 1); }).find("width"), std::string::npos);
+  EXPECT_NE(input_error_message([&] { es::make_beam_mesh(l, b, nan, 1, 1, 1); }).find("height"), std::string::npos);
+  EXPECT_NE(input_error_message([&] { es::make_beam_mesh(std::numeric_limits<double>::infinity(), b, h, 1, 1, 1); })
+                .find("length"),
             std::string::npos);
-  EXPECT_NE(message([&] { es::make_beam_mesh(l, b, h, 0, 1, 1); }).find("nz"), std::string::npos);
-  EXPECT_NE(message([&] { es::make_beam_mesh(l, b, h, 1, 0, 1); }).find("nx"), std::string::npos);
-  EXPECT_NE(message([&] { es::make_beam_mesh(l, b, h, 1, 1, -2); }).find("ny"), std::string::npos);
-  EXPECT_NE(message([&] { es::make_beam_mesh(l, b, h, 100000, 10000, 10000); }).find("too many"), std::string::npos);
+  EXPECT_NE(input_error_message([&] { es::make_beam_mesh(l, b, h, 0, 1, 1); }).find("nz"), std::string::npos);
+  EXPECT_NE(input_error_message([&] { es::make_beam_mesh(l, b, h, 1, 0, 1); }).find("nx"), std::string::npos);
+  EXPECT_NE(input_error_message([&] { es::make_beam_mesh(l, b, h, 1, 1, -2); }).find("ny"), std::string::npos);
+  EXPECT_NE(input_error_message([&] { es::make_beam_mesh(l, b, h, 100000, 10000, 10000); }).find("too many"),
+            std::string::npos);
 }
 
 TEST(BoxMesh, SingleElement) {
@@ -156,4 +153,55 @@ TEST(BoxMesh, SingleElement) {
   EXPECT_EQ(mesh.num_elements(), 1);
   EXPECT_NEAR(es::hex8::geometry(mesh.element_nodes(0)).volume, 1.0, 1e-15);
   EXPECT_EQ(mesh.node_set("bottom"), (std::vector<es::Index>{0, 1, 4, 5}));
+}
+
+TEST(ProfiledBeamMesh, LinearTaperIsExactAndKeepsTheBottomOnThePlane) {
+  // b and h linear in Z: the trilinear elements hold the profile exactly, so the volume is
+  // ∫ b h dZ = l (b0 h0 + (b0 h1 + b1 h0) / 2 + b1 h1) / 3 to round-off.
+  const double b0 = 0.006, b1 = 0.002, h0 = 0.005, h1 = 0.003;
+  std::vector<double> widths, heights;
+  for (int k = 0; k <= nz; ++k) {
+    widths.push_back(b0 + (b1 - b0) * k / nz);
+    heights.push_back(h0 + (h1 - h0) * k / nz);
+  }
+  const es::HexMesh mesh = es::make_profiled_beam_mesh(l, widths, heights, nx, ny);
+  double volume = 0;
+  for (es::Index e = 0; e < mesh.num_elements(); ++e) volume += es::hex8::geometry(mesh.element_nodes(e)).volume;
+  const double expected = l * (b0 * h0 + 0.5 * (b0 * h1 + b1 * h0) + b1 * h1) / 3;
+  EXPECT_NEAR(volume, expected, 1e-12 * expected);
+  for (es::Index n : mesh.node_set("bottom")) EXPECT_EQ(mesh.nodes(n, 1), 0.0);
+  for (es::Index n : mesh.node_set("head")) {
+    EXPECT_LE(std::abs(mesh.nodes(n, 0)), b1 / 2 * (1 + 1e-15));
+    EXPECT_LE(mesh.nodes(n, 1), h1 * (1 + 1e-15));
+  }
+  // Same numbering and sets as the prismatic beam.
+  const es::HexMesh prismatic = es::make_beam_mesh(l, b, h, nz, nx, ny);
+  EXPECT_EQ(mesh.elements, prismatic.elements);
+  for (const char* name : {"tail", "head", "bottom", "top"}) {
+    EXPECT_EQ(mesh.node_set(name), prismatic.node_set(name)) << name;
+    EXPECT_EQ(mesh.face_set(name), prismatic.face_set(name)) << name;
+  }
+}
+
+TEST(ProfiledBeamMesh, ConstantProfileIsTheBeam) {
+  const es::HexMesh mesh = es::make_profiled_beam_mesh(l, std::vector<double>(nz + 1, b),
+                                                       std::vector<double>(nz + 1, h), nx, ny);
+  EXPECT_EQ(mesh.nodes, beam().nodes);  // bit for bit
+}
+
+TEST(ProfiledBeamMesh, RejectsBadProfilesBySection) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> good(3, b);
+  EXPECT_NE(input_error_message([&] { es::make_profiled_beam_mesh(l, {b, nan, b}, good, 1, 1); })
+                .find("width at section 1"),
+            std::string::npos);
+  EXPECT_NE(input_error_message([&] { es::make_profiled_beam_mesh(l, good, {h, h, 0.0}, 1, 1); })
+                .find("height at section 2"),
+            std::string::npos);
+  EXPECT_NE(input_error_message([&] { es::make_profiled_beam_mesh(l, good, {h, h}, 1, 1); }).find("heights"),
+            std::string::npos);
+  EXPECT_NE(input_error_message([&] { es::make_profiled_beam_mesh(l, {b}, {h}, 1, 1); }).find("widths"),
+            std::string::npos);
+  EXPECT_NE(input_error_message([&] { es::make_profiled_beam_mesh(-l, good, good, 1, 1); }).find("length"),
+            std::string::npos);
 }

@@ -6,8 +6,10 @@
 
 #include "elastoslide/assembly/dof_map.hpp"
 #include "elastoslide/error.hpp"
+#include "input_error_message.hpp"
 
 namespace es = elastoslide;
+using elastoslide::testing::input_error_message;
 
 TEST(DofMap, Unconstrained) {
   const es::DofMap map(4);
@@ -78,22 +80,14 @@ TEST(DofMap, ExpandRestrictRoundTrip) {
 }
 
 TEST(DofMap, Validation) {
-  auto message = [](auto&& make) {
-    try {
-      make();
-    } catch (const es::InputError& error) {
-      return std::string(error.what());
-    }
-    return std::string("no throw");
-  };
-  std::string m = message([] { es::DofMap(3, {{0, 0}, {3, 1}}); });
+  std::string m = input_error_message([] { es::DofMap(3, {{0, 0}, {3, 1}}); });
   EXPECT_NE(m.find("constraint 1"), std::string::npos) << m;
   EXPECT_NE(m.find("node 3"), std::string::npos) << m;
-  m = message([] { es::DofMap(3, {{1, 3}}); });
+  m = input_error_message([] { es::DofMap(3, {{1, 3}}); });
   EXPECT_NE(m.find("component 3"), std::string::npos) << m;
-  m = message([] { es::DofMap(3, {{-1, 0}}); });
+  m = input_error_message([] { es::DofMap(3, {{-1, 0}}); });
   EXPECT_NE(m.find("node -1"), std::string::npos) << m;
-  m = message([] { es::DofMap::from_global_dofs(3, {9}); });
+  m = input_error_message([] { es::DofMap::from_global_dofs(3, {9}); });
   EXPECT_NE(m.find("out of range [0, 9)"), std::string::npos) << m;
   EXPECT_THROW(es::DofMap(-1), es::InputError);
 

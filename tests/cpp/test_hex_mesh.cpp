@@ -200,3 +200,42 @@ TEST(HexMesh, FaceOrderingIsOutward) {
     EXPECT_GT(normal.dot(face_centre - centre), 0.0) << "face " << f;
   }
 }
+
+TEST(HexMesh, EmptySetsAreRejectedByName) {
+  es::HexMesh mesh = es::make_hex_mesh(two_cube_nodes(), two_cube_elements());
+  try {
+    es::add_face_set(mesh, "bottom", {});
+    FAIL() << "no throw";
+  } catch (const es::InputError& error) {
+    EXPECT_TRUE(contains(error.what(), "'bottom'") && contains(error.what(), "empty")) << error.what();
+  }
+  try {
+    es::add_node_set(mesh, "clamp", {});
+    FAIL() << "no throw";
+  } catch (const es::InputError& error) {
+    EXPECT_TRUE(contains(error.what(), "'clamp'") && contains(error.what(), "empty")) << error.what();
+  }
+}
+
+TEST(HexMesh, QuadsAreMatchedToElementFaces) {
+  const es::HexMesh mesh = es::make_hex_mesh(two_cube_nodes(), two_cube_elements());
+  // Boundary faces in either orientation: the Z = 0 end (element 0, face 0) and the X = 1 side
+  // of element 1 (face 3: nodes 5, 6, 10, 9).
+  EXPECT_EQ(es::faces_of_quads(mesh, {{0, 1, 2, 3}, {3, 2, 1, 0}, {5, 6, 10, 9}}),
+            (std::vector<es::Face>{{0, 0}, {0, 0}, {1, 3}}));
+  // The shared face Z = 1: from the element it faces out of, by the quad's orientation.
+  EXPECT_EQ(es::faces_of_quads(mesh, {{4, 5, 6, 7}}), (std::vector<es::Face>{{0, 1}}));
+  EXPECT_EQ(es::faces_of_quads(mesh, {{4, 7, 6, 5}}), (std::vector<es::Face>{{1, 0}}));
+  for (const std::vector<std::array<es::Index, 4>>& bad :
+       {std::vector<std::array<es::Index, 4>>{{0, 1, 2, 3}, {0, 1, 5, 6}}, {{0, 1, 1, 3}}}) {
+    try {
+      es::faces_of_quads(mesh, bad);
+      FAIL() << "no throw";
+    } catch (const es::InputError& error) {
+      EXPECT_TRUE(contains(error.what(), "quad " + std::to_string(bad.size() - 1)) &&
+                  contains(error.what(), "not a face"))
+          << error.what();
+    }
+  }
+  EXPECT_THROW(es::faces_of_quads(mesh, {}), es::InputError);
+}

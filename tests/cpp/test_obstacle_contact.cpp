@@ -175,7 +175,7 @@ TEST(ObstacleContact, NamedErrorsBeforeTheRun) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("overlaps the body at t = 0"), std::string::npos) << e.what();
   }
-  add_face_set(p.mesh, "none", {});
+  p.mesh.face_sets["none"] = {};  // add_face_set refuses an empty set; a mesh filled by hand may hold one
   const Model model(p.mesh, StVenantKirchhoff(ElasticConstants(1e6, 0.3, 1e3)), ElementTechnology::stabilized, {}, {});
   ObstacleSpec empty = p.spec(0);
   empty.face_set = "none";

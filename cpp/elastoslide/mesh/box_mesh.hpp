@@ -1,7 +1,9 @@
 #pragma once
 /// @file box_mesh.hpp
 /// The structured hex8 mesh of the beam X ∈ [-b/2, b/2] (lateral), Y ∈ [0, h]
-/// (vertical), Z ∈ [0, l] (longitudinal).
+/// (vertical), Z ∈ [0, l] (longitudinal), prismatic or with a profile b(Z), h(Z).
+
+#include <vector>
 
 #include "elastoslide/mesh/hex_mesh.hpp"
 
@@ -23,5 +25,16 @@ namespace elastoslide {
 ///
 /// InputError naming the parameter for a non-finite or non-positive size, or a division < 1.
 HexMesh make_beam_mesh(Scalar length, Scalar width, Scalar height, Index nz, Index nx, Index ny);
+
+/// The same structured beam with a cross-section profile: section k (Z_k = l·k/nz,
+/// k = 0..nz) spans X ∈ [-b_k/2, b_k/2], Y ∈ [0, h_k], so the bottom stays on Y = 0 and
+/// the body is symmetric about X = 0 (a tapered tail, a wider head). Between sections the
+/// trilinear elements make b and h piecewise linear in Z. Numbering and sets as
+/// make_beam_mesh(), with nz = widths.size() − 1.
+///
+/// InputError naming the parameter and section for a non-finite or non-positive width or
+/// height, fewer than 2 sections, or widths and heights of different lengths.
+HexMesh make_profiled_beam_mesh(Scalar length, const std::vector<Scalar>& widths,
+                                const std::vector<Scalar>& heights, Index nx, Index ny);
 
 }  // namespace elastoslide

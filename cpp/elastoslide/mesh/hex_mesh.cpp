@@ -1,7 +1,9 @@
 #include "elastoslide/mesh/hex_mesh.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "elastoslide/element/hex8.hpp"
@@ -126,6 +128,8 @@ HexMesh make_hex_mesh(NodeArray nodes, ElementArray elements) {
 
 void add_node_set(HexMesh& mesh, const std::string& name, std::vector<Index> nodes) {
   require(!name.empty(), "add_node_set: the set name is empty");
+  // An empty set would clamp or load nothing without a word: refuse it where it is made.
+  require(!nodes.empty(), "add_node_set '" + name + "': the node set is empty (give at least one node)");
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     if (nodes[i] < 0 || nodes[i] >= mesh.num_nodes())
       throw InputError("add_node_set '" + name + "': entry " + std::to_string(i) + " is node " +
@@ -154,6 +158,7 @@ void check_faces(const HexMesh& mesh, const std::string& context, const std::vec
 
 void add_face_set(HexMesh& mesh, const std::string& name, std::vector<Face> faces) {
   require(!name.empty(), "add_face_set: the set name is empty");
+  require(!faces.empty(), "add_face_set '" + name + "': the face set is empty (give at least one face)");
   check_faces(mesh, "add_face_set '" + name + "'", faces);
   std::sort(faces.begin(), faces.end());
   faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
@@ -169,6 +174,50 @@ std::vector<Index> nodes_of_faces(const HexMesh& mesh, const std::vector<Face>& 
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   return ids;
+}
+
+std::vector<Face> faces_of_quads(const HexMesh& mesh, const std::vector<std::array<Index, 4>>& quads) {
+  require(!quads.empty(), "faces_of_quads: no quadrilaterals (an empty face set)");
+  using Key = std::array<Index, 4>;
+  auto sorted = [](Key k) {
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  // Every element face by its sorted node ids (a face inside the body is there twice).
+  std::multimap<Key, Face> by_nodes;
+  for (Index e = 0; e < mesh.num_elements(); ++e)
+    for (int f = 0; f < 6; ++f) {
+      Key k;
+      for (int a = 0; a < 4; ++a) k[a] = mesh.elements(e, hex8::faces[f][a]);
+      by_nodes.emplace(sorted(k), Face{e, f});
+    }
+  // Same orientation: the quad's node cycle is the face's, read forwards from some start.
+  auto same_cycle = [&](const Face& face, const Key& quad) {
+    for (int shift = 0; shift < 4; ++shift) {
+      bool same = true;
+      for (int a = 0; a < 4 && same; ++a)
+        same = mesh.elements(face.element, hex8::faces[face.local_face][(a + shift) % 4]) == quad[a];
+      if (same) return true;
+    }
+    return false;
+  };
+  std::vector<Face> faces;
+  for (std::size_t q = 0; q < quads.size(); ++q) {
+    const Key& quad = quads[q];
+    const Key key = sorted(quad);
+    const auto [first, last] = by_nodes.equal_range(key);
+    if (std::adjacent_find(key.begin(), key.end()) != key.end() || first == last) {
+      std::ostringstream msg;
+      msg << "faces_of_quads: quad " << q << " (nodes " << quad[0] << " " << quad[1] << " " << quad[2] << " "
+          << quad[3] << ") is not a face of any element";
+      throw InputError(msg.str());
+    }
+    Face chosen = first->second;
+    for (auto it = first; it != last; ++it)
+      if (same_cycle(it->second, quad)) chosen = it->second;
+    faces.push_back(chosen);
+  }
+  return faces;
 }
 
 std::vector<Face> section_faces(const HexMesh& mesh, Scalar z) {

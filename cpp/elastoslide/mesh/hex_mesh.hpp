@@ -5,6 +5,7 @@
 /// A HexMesh built by make_hex_mesh() has been validated once: every element maps the
 /// reference cube with a positive Jacobian, so kernels need not re-check the reference state.
 
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -55,17 +56,26 @@ struct HexMesh {
 HexMesh make_hex_mesh(NodeArray nodes, ElementArray elements);
 
 /// Adds (or replaces) node set `name`; ids are checked against the mesh, then sorted and
-/// deduplicated.
+/// deduplicated. InputError naming the set if it is empty.
 void add_node_set(HexMesh& mesh, const std::string& name, std::vector<Index> nodes);
 
 /// Adds (or replaces) face set `name`; element ids and local faces (0..5) are checked,
-/// then the faces are sorted by (element, local_face) and deduplicated.
+/// then the faces are sorted by (element, local_face) and deduplicated. InputError naming
+/// the set if it is empty.
 void add_face_set(HexMesh& mesh, const std::string& name, std::vector<Face> faces);
 
 /// The element faces forming the cross-section Z = z: every face whose 4 nodes lie at
 /// Z = z (within 1e-9 of the mesh size) and whose outward normal is −Z (so each face
 /// is taken once, from the element on its +Z side). InputError if there is none.
 std::vector<Face> section_faces(const HexMesh& mesh, Scalar z);
+
+/// The element faces that the quadrilaterals `quads` (4 node ids each, as a mesh file's
+/// boundary or physical-group quads) are: each quad is matched by its node set to a face of
+/// an element. A face shared by two elements is taken from the element whose face has the
+/// quad's orientation (node order ccw seen from outside that element), a boundary face from
+/// its only element whatever the quad's orientation. InputError naming the quad if it is no
+/// element's face or repeats a node, or if `quads` is empty.
+std::vector<Face> faces_of_quads(const HexMesh& mesh, const std::vector<std::array<Index, 4>>& quads);
 
 /// Sorted unique ids of the nodes on `faces` (4 per face).
 std::vector<Index> nodes_of_faces(const HexMesh& mesh, const std::vector<Face>& faces);
