@@ -9,6 +9,7 @@
 #include "conversion.hpp"
 #include "python_callable.hpp"
 #include "run_arguments.hpp"
+#include "elastoslide/contact/floor_contact.hpp"
 #include "elastoslide/model/simulation.hpp"
 
 namespace elastoslide::bindings {
@@ -156,6 +157,13 @@ void define_simulation(py::module_& m) {
       .def_property_readonly("normal_pressure", [](const RoughPlane& p) {
         return p.normal_pressure == NormalPressure::weight ? "weight" : "reaction";
       });
+  m.def(
+      "require_floor_fits",
+      [](const HexMesh& mesh, const RoughPlane& plane, const std::string& contact_set) {
+        require_floor_fits(mesh, FloorSpec{plane, contact_set});
+      },
+      py::arg("mesh"), py::arg("plane"), py::arg("contact_set") = "bottom",
+      "ValueError unless the contact face set of the mesh exists and, for bilateral contact, lies on Y = 0.");
 
   py::class_<RunOptions>(m, "SimulationOptions",
                          "The options of a dynamic run. Every default is the core's (SimulationOptions).")

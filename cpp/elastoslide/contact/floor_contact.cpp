@@ -1,17 +1,37 @@
 #include "elastoslide/contact/floor_contact.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 
 #include "elastoslide/contact/symmetric_damping.hpp"
 #include "elastoslide/error.hpp"
 
 namespace elastoslide {
 
+void require_floor_fits(const HexMesh& mesh, const FloorSpec& floor) {
+  const std::vector<Face>& faces = mesh.face_set(floor.face_set);  // InputError naming the known sets
+  if (floor.plane.contact != ContactKind::bilateral) return;
+  // The bilateral constraint holds u_Y = 0 on every contact node: right only for a face on the
+  // plane. A face that curves up from it (a round body's lower half) would be held rigid.
+  const Scalar size = (mesh.nodes.colwise().maxCoeff() - mesh.nodes.colwise().minCoeff()).norm();
+  Scalar highest = 0;
+  for (Index n : nodes_of_faces(mesh, faces)) highest = std::max(highest, std::abs(mesh.nodes(n, 1)));
+  if (highest > 1e-9 * size) {
+    std::ostringstream msg;
+    msg << "bilateral contact holds the contact face set '" << floor.face_set << "' on the plane Y = 0, but it has "
+        << "nodes at Y up to " << highest << " m; use unilateral contact for a body whose contact faces leave the "
+        << "plane (a round body)";
+    throw InputError(msg.str());
+  }
+}
+
 FloorContact::FloorContact(const Model& model, FloorSpec floor, Scalar gravity)
     : model_(model),
       plane_(std::move(floor.plane)),
       face_set_(std::move(floor.face_set)),
       zone_(model.mesh(), model.mesh().face_set(face_set_)) {
+  require_floor_fits(model.mesh(), FloorSpec{plane_, face_set_});
   const DofMap& dofs = model_.dofs();
   const std::size_t nc = zone_.nodes().size();
   for (std::size_t c = 0; c < nc; ++c) {

@@ -23,10 +23,17 @@ struct FloorSpec {
   std::string face_set = "bottom";
 };
 
+/// InputError unless the floor's face set of `mesh` exists (the message lists the known
+/// sets) and, for bilateral contact, lies on the plane Y = 0 (to 1e-9 of the body's size):
+/// bilateral contact holds u_Y = 0 on it, which a face leaving the plane (a round body's
+/// lower half) cannot keep; the message names the set and its highest node's Y.
+void require_floor_fits(const HexMesh& mesh, const FloorSpec& floor);
+
 class FloorContact final : public Contact {
 public:
   /// The contact points of the floor's face set of model's mesh on its plane, under gravity
   /// g [m/s²]. The model holds u_Y = 0 on them for bilateral contact (floor_preload.hpp).
+  /// InputError as require_floor_fits().
   FloorContact(const Model& model, FloorSpec floor, Scalar gravity);
   FloorContact(const FloorContact&) = delete;  // its unilateral normals refer to its zone
   FloorContact& operator=(const FloorContact&) = delete;

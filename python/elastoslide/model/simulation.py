@@ -104,6 +104,8 @@ class Simulation:
             raise ValueError(f"body must be an elastoslide Beam or HexMesh, got {type(body).__name__}")
         if floor is not None and not isinstance(floor, RoughPlane):
             raise ValueError(f"floor must be an elastoslide.RoughPlane or None, got {floor!r}")
+        if floor is not None:
+            _core.require_floor_fits(body._mesh, floor._plane)  # its contact faces: on the plane if bilateral
         if not isinstance(material, (_core.StVenantKirchhoff, _core.NeoHookean)):
             raise ValueError(f"material must be StVenantKirchhoff or NeoHookean, got {type(material).__name__}")
         self.loads = list(loads)
