@@ -129,8 +129,9 @@ void define_loads(py::module_& m) {
             return moments;
           },
           py::arg("t"), "M_a at the stations at time t [N·m].")
-      .def_property_readonly("centroid", &ActiveMoment::centroid, "X̄ (Ȳ about X) [m]")
-      .def_property_readonly("second_moment", &ActiveMoment::second_moment, "I (I_X about X) [m⁴]");
+      .def_property_readonly("centroids", &ActiveMoment::centroids, "X̄ (Ȳ about X) of the section at each station [m]")
+      .def_property_readonly("second_moments", &ActiveMoment::second_moments,
+                             "I (I_X about X) of the section at each station [m⁴]");
 }
 
 }  // namespace elastoslide::bindings

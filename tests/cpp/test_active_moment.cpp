@@ -2,7 +2,8 @@
 // +M (head) on the undeformed beam (1e-12), sum to zero and have zero moment on any
 // deformed shape (1e-12), the element kernels take it as a stress with the same forces
 // and their derivative (central differences) as load stiffness; a
-// uniform M_a rolls a clamped beam into the elastica arc of curvature M/EI; and a
+// uniform M_a rolls a clamped beam into the elastica arc of curvature M/EI, and a tapered one
+// deflects by ∫ M/(E I(Z)) (l − Z) dZ with its sections' own I (1 %); and a
 // floating, frictionless body driven by a travelling wave keeps its centre of mass and
 // its zero angular momentum.
 #include <gtest/gtest.h>
@@ -68,9 +69,11 @@ NodeArray deformed(const HexMesh& mesh) {
 TEST(ActiveMoment, SectionPropertiesAreTheBeams) {
   const HexMesh mesh = make_beam_mesh(l, b, h, 10, 2, 2);
   const ActiveMoment active(mesh, uniform(1.0));
-  EXPECT_NEAR(active.centroid(), 0.0, 1e-15);
-  EXPECT_NEAR(active.second_moment(), b * b * b * h / 12, 1e-12 * b * b * b * h / 12);
   EXPECT_EQ(active.stations().size(), 20u);  // two Gauss layers per element along Z
+  for (std::size_t s = 0; s < 20; ++s) {
+    EXPECT_NEAR(active.centroids()[s], 0.0, 1e-15);
+    EXPECT_NEAR(active.second_moments()[s], b * b * b * h / 12, 1e-12 * b * b * b * h / 12);
+  }
 }
 
 TEST(ActiveMoment, UniformFieldEqualsOppositeEndCouples) {
@@ -179,12 +182,63 @@ TEST(ActiveMoment, UniformMomentRollsAClampedBeamIntoTheElastica) {
   }
 }
 
+TEST(ActiveMoment, TaperedSectionsTakeTheirOwnSecondMoment) {
+  // b linear from 6 mm (tail) to 3 mm (head), h = 4 mm: at every station I(Z) = h b(Z)³ / 12
+  // and X̄ = 0, to round-off (the trilinear elements hold the linear b exactly).
+  const Scalar b0 = 0.006, b1 = 0.003, height = 0.004;
+  const int nz = 40;
+  std::vector<Scalar> widths;
+  for (int k = 0; k <= nz; ++k) widths.push_back(b0 + (b1 - b0) * k / nz);
+  // 4 elements across the width: with 2 the stabilized element is 2.4 % soft in this bending,
+  // prismatic or not (4e-5 with 4).
+  const HexMesh mesh = make_profiled_beam_mesh(l, widths, std::vector<Scalar>(nz + 1, height), 4, 2);
+  auto width = [&](Scalar z) { return b0 + (b1 - b0) * z / l; };
+  ActiveMoment active(mesh, uniform(1.0));
+  ASSERT_EQ(active.stations().size(), std::size_t(2 * nz));
+  for (std::size_t s = 0; s < active.stations().size(); ++s) {
+    const Scalar expected = height * std::pow(width(active.stations()[s]), 3) / 12;
+    EXPECT_NEAR(active.second_moments()[s], expected, 1e-12 * expected) << "station " << s;
+    EXPECT_NEAR(active.centroids()[s], 0.0, 1e-15) << "station " << s;
+  }
+
+  // Clamped tail, uniform M_a small enough for linear bending (tip deflection 0.8 % of l): the
+  // head's lateral deflection is Euler–Bernoulli's ∫ κ(Z) (l − Z) dZ with κ = M / (E I(Z)),
+  // ν = 0 (no anticlastic coupling), integrated by Simpson's rule on 2000 panels (1e-12).
+  // The mean section's I (the prismatic reading) gives 6.7 % more.
+  const ElasticConstants soft(1.7e8, 0.0, 1.7e3);
+  const Scalar m = 1e-3;
+  LoadState loads;
+  loads.active_moments.emplace_back();
+  ActiveMoment driven(mesh, uniform(m));
+  driven.sample(0, loads.active_moments[0]);
+  const Model model(mesh, StVenantKirchhoff(soft), ElementTechnology::stabilized, clamped_tail(mesh), {}, {}, {driven});
+  StaticOptions options;
+  options.steps = 1;
+  const StaticResult r = solve_static(model, loads, options);
+  ASSERT_TRUE(r.completed) << r.failure;
+  const std::vector<Index> head = mesh.node_set("head");
+  Scalar deflection = 0;
+  for (Index n : head) deflection += r.displacements.back()(n, 0) / head.size();
+  const int panels = 2000;
+  Scalar reference = 0;
+  for (int i = 0; i <= panels; ++i) {
+    const Scalar z = l * i / panels, weight = (i == 0 || i == panels) ? 1 : (i % 2 ? 4 : 2);
+    reference += weight * m / (soft.young * height * std::pow(width(z), 3) / 12) * (l - z);
+  }
+  reference *= l / panels / 3;
+  std::cout << "[active moment tapered 40x4x2] tip deflection " << deflection * 1e3 << " mm, Euler-Bernoulli "
+            << reference * 1e3 << " mm (" << 100 * (deflection / reference - 1) << " %)\n";
+  validation::near_relative("active_moment.tapered_tip_deflection", deflection, reference, 0.01, "m");
+}
+
 TEST(ActiveMoment, AboutXItsLeverIsTheHeight) {
   // Out-of-plane bending: Ȳ = h/2, I_X = b h³/12 (here h ≠ b to tell them apart).
   const HexMesh mesh = make_beam_mesh(l, b, 2 * h, 10, 2, 3);
   const ActiveMoment active(mesh, uniform(1.0), BendingAxis::X);
-  EXPECT_NEAR(active.centroid(), h, 1e-15);
-  EXPECT_NEAR(active.second_moment(), b * std::pow(2 * h, 3) / 12, 1e-12 * b * std::pow(2 * h, 3) / 12);
+  for (std::size_t s = 0; s < active.stations().size(); ++s) {
+    EXPECT_NEAR(active.centroids()[s], h, 1e-15);
+    EXPECT_NEAR(active.second_moments()[s], b * std::pow(2 * h, 3) / 12, 1e-12 * b * std::pow(2 * h, 3) / 12);
+  }
   EXPECT_EQ(parse_bending_axis("X"), BendingAxis::X);
   EXPECT_THROW(parse_bending_axis("Z"), InputError);
 }

@@ -18,10 +18,13 @@
 /// ∫ σ_a (∂N_a/∂Z)(∂N_b/∂Z) dV · 1 (symmetric, within the element): the geometric
 /// stiffness of S_a, which the element kernels add with their own (hex8_kernel.hpp).
 ///
-/// The body is taken as prismatic along Z: X̄ = ∫ X dV / V and I = ∫ (X − X̄)² dV / L (Y
-/// in place of X about the X axis),
-/// L its length (exact for the beam). σ_a is evaluated at the 2×2×2 Gauss points,
-/// with M_a sampled at their distinct Z (the stations).
+/// X̄ and I are the section's at each station (the 2×2×2 Gauss points' distinct Z, where M_a
+/// is sampled and σ_a evaluated): X̄(Z) = ∫ X dA / A, I(Z) = ∫ (X − X̄)² dA over the section
+/// Z (Y in place of X about the X axis), so a profiled or round body bends at M_a / (E I(Z))
+/// everywhere. They come from the Gauss points' own area shares, so ∫ σ_a (X − X̄) dA = M_a
+/// holds in the element quadrature. That needs elements between sections Z = const (∂Z/∂ξ =
+/// ∂Z/∂η = 0: the structured beams); a mesh of other elements is taken as prismatic, with the
+/// mean section's X̄ = ∫ X dV / V and I = ∫ (X − X̄)² dV / L, L its length.
 
 #include <string>
 #include <vector>
@@ -49,8 +52,10 @@ public:
   /// M_a at the stations at time t into `moments` [N·m].
   void sample(Scalar t, std::vector<Scalar>& moments) const { field_->sample(t, stations_, moments); }
   Scalar next_kink(Scalar t) const { return field_->next_kink(t); }
-  Scalar centroid() const { return centroid_; }            ///< X̄ (Ȳ about X) [m]
-  Scalar second_moment() const { return second_moment_; }  ///< I (I_X about X) [m⁴]
+  /// X̄ (Ȳ about X) of the section at each station [m].
+  const std::vector<Scalar>& centroids() const { return centroids_; }
+  /// I (I_X about X) of the section at each station [m⁴].
+  const std::vector<Scalar>& second_moments() const { return second_moments_; }
 
   /// σ_a at the Gauss points of element e for the moments `moments` at the stations [Pa]
   /// (the element kernels add it to their stress: hex8_kernel.hpp's FibreStress).
@@ -73,7 +78,7 @@ private:
   std::vector<Scalar> stations_;
   std::vector<Index> station_of_;  // per Gauss point (8 e + q)
   std::vector<Scalar> lever_;      // (X_q − X̄) / I per Gauss point [1/m³]
-  Scalar centroid_ = 0, second_moment_ = 0;
+  std::vector<Scalar> centroids_, second_moments_;  // per station
 };
 
 }  // namespace elastoslide
