@@ -1,4 +1,4 @@
-// Bindings of cpp/elastoslide/mesh: HexMesh and the structured beam mesh.
+// Bindings of cpp/elastoslide/mesh: HexMesh and the structured beam meshes (box, profiled, round).
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -6,6 +6,7 @@
 #include "elastoslide/mesh/boundary_faces.hpp"
 #include "elastoslide/mesh/box_mesh.hpp"
 #include "elastoslide/mesh/hex_mesh.hpp"
+#include "elastoslide/mesh/round_beam_mesh.hpp"
 
 namespace elastoslide::bindings {
 
@@ -54,11 +55,27 @@ void define_mesh(py::module_& m) {
           py::arg("name"), py::arg("faces"))
       .def(
           "boundary_faces", [](const HexMesh& h) { return face_node_ids(h, boundary_faces(h)); },
-          "(F, 4) node ids of the faces no two elements share, counter-clockwise seen from outside.");
+          "(F, 4) node ids of the faces no two elements share, counter-clockwise seen from outside.")
+      .def(
+          "faces_of_quads",
+          [](const HexMesh& h, const std::vector<std::array<Index, 4>>& quads) {
+            std::vector<std::pair<Index, int>> out;
+            for (const Face& f : faces_of_quads(h, quads)) out.emplace_back(f.element, f.local_face);
+            return out;
+          },
+          py::arg("quads"), "(element, local face) pairs that the quadrilaterals (Q, 4) are.");
 
   m.def("make_beam_mesh", &make_beam_mesh, py::arg("length"), py::arg("width"), py::arg("height"), py::arg("nz"),
         py::arg("nx"), py::arg("ny"),
         "Structured mesh of X∈[-b/2,b/2], Y∈[0,h], Z∈[0,l] with sets tail, head, bottom, top.");
+  m.def("make_profiled_beam_mesh", &make_profiled_beam_mesh, py::arg("length"), py::arg("widths"), py::arg("heights"),
+        py::arg("nx"), py::arg("ny"),
+        "The structured beam with section k spanning X∈[-b_k/2,b_k/2], Y∈[0,h_k] at Z_k = l k/nz "
+        "(one width and height per section); sets tail, head, bottom, top.");
+  m.def("make_round_beam_mesh", &make_round_beam_mesh, py::arg("length"), py::arg("radii"), py::arg("n_around"),
+        py::arg("n_radial"),
+        "O-grid mesh of a round beam, section k the disk of radius r_k centred on (0, r_k) at Z_k = l k/nz; "
+        "sets tail, head, surface, bottom (the lower half of the surface).");
 }
 
 }  // namespace elastoslide::bindings

@@ -31,7 +31,8 @@ from ._core import NeoHookean, SolverError, StVenantKirchhoff, __version__, buil
 from .model import programs
 from .model.floor import RoughPlane
 from .model.loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
-from .model.mesh import Beam, HexMesh
+from .model.mesh import Beam, HexMesh, RoundBeam
+from .model.mesh_file import read_mesh
 from .model.obstacles import Box, HalfSpace, Incline, Peg, Terrain
 from .model.simulation import Simulation
 from .model.specification import CheckpointMismatch, NothingToResume
@@ -59,6 +60,7 @@ __all__ = [
     "Peg",
     "Results",
     "RoughPlane",
+    "RoundBeam",
     "SectionTorque",
     "Simulation",
     "SolverError",
@@ -70,5 +72,6 @@ __all__ = [
     "load_study",
     "optimize",
     "programs",
+    "read_mesh",
     "solve_static",
 ]

@@ -19,9 +19,9 @@ import elastoslide as es
 # es.*: elastoslide.__all__, and the version.
 TOP = {
     "class": "ActiveMoment Beam Box CheckpointMismatch ControlProblem EndTorque HalfSpace HexMesh Incline "
-             "NeoHookean NodalForce NothingToResume Parameter Peg Results RoughPlane SectionTorque Simulation "
-             "SolverError StVenantKirchhoff StaticResult Study Terrain",
-    "function": "build_info load_study optimize solve_static",
+             "NeoHookean NodalForce NothingToResume Parameter Peg Results RoughPlane RoundBeam SectionTorque "
+             "Simulation SolverError StVenantKirchhoff StaticResult Study Terrain",
+    "function": "build_info load_study optimize read_mesh solve_static",
     "module": "programs",
     "value": "__version__",
 }
@@ -47,7 +47,7 @@ MODULES = {
                                 "value": "DEFAULT_RETRIES THREAD_ENVIRONMENT"},
     "elastoslide.floor": {"class": "RoughPlane", "value": "PATCH_KEYS"},
     "elastoslide.loads": {"class": "ActiveMoment EndTorque NodalForce SectionTorque", "value": "Torque"},
-    "elastoslide.mesh": {"class": "Beam HexMesh"},
+    "elastoslide.mesh": {"class": "Beam HexMesh RoundBeam"},
     "elastoslide.optimization_case": {"function": "draw_history optimize_case write_history_h5"},
     "elastoslide.optimizers": {"class": "HistoryMismatch OptimizationResult", "function": "optimize",
                                "value": "CONSTRAINED_METHODS METHODS"},
