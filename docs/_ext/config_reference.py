@@ -53,10 +53,23 @@ DESCRIPTIONS = {
         "obstacles": "rigid obstacles besides the floor, one `[[obstacles]]` table each",
     },
     "body": {
-        "length": "length `l` along Z [m]",
-        "width": "width `b` along X [m]",
-        "height": "height `h` along Y [m]",
-        "divisions": "elements `[nz, nx, ny]` along Z, X, Y",
+        "shape": '`"box"` (the beam `X ∈ [−b/2, b/2]`, `Y ∈ [0, h]`), `"round"` (an O-grid of the disk, '
+                 'its lowest line on `Y = 0`) or `"file"` (a hexahedral mesh file)',
+        "length": "length `l` along Z [m] (box, round)",
+        "width": "width `b` along X [m] (box, unless `profile`)",
+        "height": "height `h` along Y [m] (box, unless `profile`)",
+        "radius": "radius `r` [m] (round, unless `profile`)",
+        "divisions": "elements `[nz, nx, ny]` along Z, X, Y (box) or `[nz, n_around, n_radial]` along Z, around "
+                     "the circle (a multiple of 4) and across the ring (round)",
+        "profile": "the section along Z (table `[body.profile]`), in place of `width` and `height` or `radius`",
+        "file": "a mesh file meshio reads (`.msh`, `.vtu`, ...), relative to the configuration; its physical "
+                "groups are the node and face sets (a floor needs a quad group `bottom`)",
+    },
+    "profile": {
+        "z": "stations along the body [m], increasing; the profile is linear between them, constant beyond",
+        "width": "the width `b` at each station [m] (box)",
+        "height": "the height `h` at each station [m] (box)",
+        "radius": "the radius `r` at each station [m] (round)",
     },
     "material": {
         "model": '`"st_venant_kirchhoff"` (the paper\'s) or `"neo_hookean"`',
@@ -274,8 +287,10 @@ def tables() -> list[Table]:
     out = [
         make("config-top", "top level", "A run configuration (`elastoslide run CONFIG.toml`).", config.SCHEMA[""],
              d["top"]),
-        make("config-body", "`[body]`", "The beam: a structured mesh of 8-node hexahedra.", config.SCHEMA["body"],
-             d["body"]),
+        make("config-body", "`[body]`", "The body: a structured mesh of 8-node hexahedra (a box or a round beam, "
+             "prismatic or profiled along Z) or a mesh file.", config.SCHEMA["body"], d["body"]),
+        make("config-body-profile", "`[body.profile]`", "A profiled section: its values at stations along Z.",
+             config.PROFILE, d["profile"]),
         make("config-material", "`[material]`", "", config.SCHEMA["material"], d["material"]),
         make("config-floor", "`[floor]`", "The rough plane `Y = 0`.", config.SCHEMA["floor"], d["floor"]),
         Table("config-floor-patches", "`[[floor.patches]]`",

@@ -4,7 +4,9 @@ the model objects.
 Layout (see ``examples/*.toml``)::
 
     title = "..."                 # optional
-    [body]      length, width, height, divisions = [nz, nx, ny]
+    [body]      shape = "box" | "round" | "file"; box: length, width, height, divisions = [nz, nx, ny];
+                round: length, radius, divisions = [nz, n_around, n_radial]; either with a profile
+                ([body.profile]: z and width, height or radius, piecewise linear in Z); file: file
     [material]  model = "st_venant_kirchhoff" | "neo_hookean", young, poisson, density
     [floor]     mu, epsilon, normal_pressure, law, forward, backward, lateral, form, contact,
                 contact_stiffness, patches ([[floor.patches]]: x, z, mu or forward, backward,
@@ -31,11 +33,14 @@ from dataclasses import dataclass, field
 from numbers import Real
 from pathlib import Path
 
+import numpy as np
+
 from .model import programs as pg
 from ._core import NeoHookean, StVenantKirchhoff
 from .model.floor import RoughPlane
 from .model.loads import ActiveMoment, EndTorque, NodalForce, SectionTorque
-from .model.mesh import Beam
+from .model.mesh import Beam, HexMesh, RoundBeam
+from .model.mesh_file import read_mesh
 from .model.obstacles import Box, HalfSpace, Incline, Peg, Terrain
 from .model.simulation import DEFAULTS, Simulation
 
@@ -61,8 +66,10 @@ SCHEMA = {
     "": {"title": (TEXT, ""), "body": (TABLE, REQUIRED), "material": (TABLE, REQUIRED), "floor": (TABLE, None),
          "run": (TABLE, REQUIRED), "output": (TABLE, {}), "loads": ("a list of tables", []),
          "obstacles": ("a list of tables", [])},
-    "body": {"length": (NUMBER, REQUIRED), "width": (NUMBER, REQUIRED), "height": (NUMBER, REQUIRED),
-             "divisions": ("a list of three integers", REQUIRED)},
+    # Required by shape (BODY_SHAPES), checked once the shape is known.
+    "body": {"shape": (TEXT, "box"), "length": (NUMBER, None), "width": (NUMBER, None), "height": (NUMBER, None),
+             "radius": (NUMBER, None), "divisions": ("a list of three integers", None), "profile": (TABLE, None),
+             "file": (TEXT, None)},
     "material": {"model": (TEXT, "st_venant_kirchhoff"), "young": (NUMBER, REQUIRED),
                  "poisson": (NUMBER, REQUIRED), "density": (NUMBER, REQUIRED)},
     "floor": {"mu": (NUMBER, 1.0), "epsilon": (NUMBER, 1e-4), "normal_pressure": (TEXT, "weight"),
@@ -110,6 +117,15 @@ OBSTACLE_FRICTION = {"mu": (NUMBER, 0.0), "epsilon": (NUMBER, 1e-4), "law": (TEX
                      "forward": (NUMBER, None), "backward": (NUMBER, None), "lateral": (NUMBER, None),
                      "form": (TEXT, "direction")}
 MATERIALS = {"st_venant_kirchhoff": StVenantKirchhoff, "neo_hookean": NeoHookean}
+PROFILE = {"z": ("a list of numbers", REQUIRED), "width": ("a list of numbers", None),
+           "height": ("a list of numbers", None), "radius": ("a list of numbers", None)}
+# Per body shape: the [body] keys it requires, the ones it takes besides, and its profile's columns.
+BODY_SHAPES = {
+    "box": {"required": ("length", "width", "height", "divisions"), "optional": ("profile",),
+            "profile": ("width", "height")},
+    "round": {"required": ("length", "radius", "divisions"), "optional": ("profile",), "profile": ("radius",)},
+    "file": {"required": ("file",), "optional": (), "profile": ()},
+}
 
 
 @dataclass
@@ -117,7 +133,7 @@ class Config:
     """A validated configuration: the model objects and the run and output options."""
 
     title: str
-    body: Beam
+    body: HexMesh
     material: object
     floor: RoughPlane | None
     loads: list
@@ -182,9 +198,6 @@ def parse_config(data: dict, source: str = "config") -> Config:
     run = checked(top["run"], SCHEMA["run"], f"{source}: run")
     output = checked(top["output"], SCHEMA["output"], f"{source}: output")
     where = f"{source}: "
-    divisions = body["divisions"]
-    if not (isinstance(divisions, list) and len(divisions) == 3 and all(type(d) is int for d in divisions)):
-        raise ConfigError(f"{where}body.divisions must be a list of three integers, got {divisions!r}")
     law = MATERIALS.get(material["model"])
     if law is None:
         raise ConfigError(f"{where}material.model must be one of {sorted(MATERIALS)}, got {material['model']!r}")
@@ -204,7 +217,7 @@ def parse_config(data: dict, source: str = "config") -> Config:
     obstacles = [make_obstacle(entry, f"{where}obstacles[{k}]") for k, entry in enumerate(top["obstacles"])]
     config = Config(
         title=top["title"],
-        body=guarded(lambda: Beam(body["length"], body["width"], body["height"], tuple(divisions)), f"{where}body"),
+        body=make_body(body, source),
         material=guarded(lambda: law(young=material["young"], poisson=material["poisson"],
                                      density=material["density"]), f"{where}material"),
         floor=floor, loads=loads, labels=labels,
@@ -224,6 +237,64 @@ def make_obstacle(entry, where: str):
     friction = checked({k: v for k, v in entry.items() if k in OBSTACLE_FRICTION}, OBSTACLE_FRICTION, where)
     keys = checked({k: v for k, v in entry.items() if k != "type" and k not in OBSTACLE_FRICTION}, shape, where)
     return guarded(lambda: make(**keys, **friction), where)
+
+
+def make_body(body: dict, source: str) -> HexMesh:
+    """The body of a checked ``[body]`` table: its shape's keys, then the mesh (ConfigError naming the key)."""
+    where = f"{source}: body"
+    shape = BODY_SHAPES.get(body["shape"])
+    if shape is None:
+        raise ConfigError(f"{where}.shape must be one of {', '.join(BODY_SHAPES)}, got {body['shape']!r}")
+    for key in shape["required"]:
+        if body[key] is None and not (body["profile"] is not None and key in shape["profile"]):
+            raise ConfigError(f"{where}: missing key {key!r} ({SCHEMA['body'][key][0]}) for shape = {body['shape']!r}")
+    given = {key for key, value in body.items() if value is not None and key != "shape"}
+    extra = sorted(given - set(shape["required"]) - set(shape["optional"]))
+    if body["profile"] is not None:
+        extra = [key for key in extra if key not in shape["profile"]]  # the profile replaces them
+        both = [key for key in shape["profile"] if body[key] is not None]
+        if both:
+            raise ConfigError(f"{where}: give the section as {' and '.join(shape['profile'])} or as profile, "
+                              f"not both (remove {', '.join(both)})")
+    if extra:
+        raise ConfigError(f"{where}: key {extra[0]!r} does not apply to shape = {body['shape']!r} "
+                          f"(it takes {', '.join(shape['required'] + shape['optional'])})")
+    if body["shape"] == "file":
+        path = Path(body["file"])
+        if not path.is_absolute() and Path(source).is_file():
+            path = Path(source).parent / path  # relative to the configuration file
+        return guarded(lambda: read_mesh(path), where)
+    divisions = body["divisions"]
+    if not (isinstance(divisions, list) and len(divisions) == 3 and all(type(d) is int for d in divisions)):
+        raise ConfigError(f"{where}.divisions must be a list of three integers, got {divisions!r}")
+    profile = None if body["profile"] is None else profile_function(body["profile"], shape["profile"],
+                                                                    f"{where}.profile")
+    if body["shape"] == "box":
+        return guarded(lambda: Beam(body["length"], body["width"], body["height"], tuple(divisions), profile), where)
+    return guarded(lambda: RoundBeam(body["length"], body["radius"], tuple(divisions), profile), where)
+
+
+def profile_function(table: dict, columns: tuple[str, ...], where: str):
+    """The section profile of a ``[body.profile]`` table: `columns` (the shape's: width and
+    height, or radius) at the stations `z`, linear between them (constant beyond), as a callable
+    of the section positions."""
+    p = checked(table, PROFILE, where)
+    z = p["z"]
+    if not z or any(b <= a for a, b in zip(z, z[1:])):
+        raise ConfigError(f"{where}.z must be increasing positions along the body [m], got {z!r}")
+    for key in PROFILE:
+        if key != "z" and (p[key] is None) == (key in columns):
+            raise ConfigError(f"{where}: {'missing key' if p[key] is None else 'key'} {key!r} "
+                              f"({'required' if p[key] is None else 'does not apply'} for a profile of "
+                              f"{' and '.join(columns)})")
+        if p[key] is not None and len(p[key]) != len(z):
+            raise ConfigError(f"{where}.{key} must have one value per z ({len(z)}), got {len(p[key])}")
+
+    def profile(positions):
+        values = tuple(np.interp(positions, z, p[c]) for c in columns)
+        return values if len(columns) > 1 else values[0]
+
+    return profile
 
 
 def checked(table, schema: dict, where: str) -> dict:

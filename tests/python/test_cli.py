@@ -112,6 +112,13 @@ def test_plot_3d_writes_the_3d_views(run_dir):
     (lambda d: d["body"].update(divisions=[10, 1]), "body.divisions must be a list of three integers"),
     (lambda d: d["floor"].update(mu=-1.0), "floor"),
     (lambda d: d["material"].update(model="jelly"), "material.model must be one of"),
+    (lambda d: d["body"].update(shape="sphere"), "body.shape must be one of box, round, file"),
+    (lambda d: d["body"].update(shape="round"), "body: missing key 'radius'"),
+    (lambda d: d["body"].update(profile={"z": [0.0, 0.1], "width": [0.005, 0.002], "height": [0.005, 0.005]}),
+     "give the section as width and height or as profile, not both"),
+    (lambda d: [d["body"].pop("width"), d["body"].pop("height"),
+                d["body"].update(profile={"z": [0.0, 0.1], "width": [0.005, float("nan")], "height": [0.005, 0.005]})],
+     "width at section 10"),
 ])
 def test_bad_configurations_name_the_key(edit, message):
     data = tomllib.loads(SMALL)

@@ -101,6 +101,12 @@ def wave_parameter_edit(data):
     data["control"]["waves"] = [dict(WAVE, period=dict(WAVE_PARAMETER, **{UNKNOWN: 1}))]
 
 
+def profile_edit(data):
+    body = data["body"]
+    del body["width"], body["height"]  # the profile replaces them
+    body["profile"] = {"z": [0.0], "width": [0.005], "height": [0.005], UNKNOWN: 1}
+
+
 def derived_edit(kind):
     def edit(data):
         data["derived"] = {"d": {"quantity": kind, "period": 0.5, UNKNOWN: 1}}
@@ -132,6 +138,7 @@ def with_obstacle(obstacle):
 PROBES = {
     "top level": (run, RUN, put()),
     "`[body]`": (run, RUN, put("body")),
+    "`[body.profile]`": (run, RUN, profile_edit),
     "`[material]`": (run, RUN, put("material")),
     "`[floor]`": (run, RUN, put("floor")),
     "`[[floor.patches]]`": (run, RUN, lambda d: d["floor"].update(patches=[{"x": [0, 1], "z": [0, 1], "mu": 1,
