@@ -195,6 +195,30 @@ def test_lifting_example_sidewinds_on_unilateral_contact(record_validation):
     assert flat.gap.max() <= 0 and not (flat.contact_state[1:] == 0).any()
 
 
+@pytest.mark.validation
+def test_round_snake_example_moves_headward_on_unilateral_contact(record_validation):
+    # examples/round_snake.toml (round, tapered, unilateral, friction 0.1 : 0.15 : 0.2) on a
+    # coarse mesh (10 along × 8 around × 1, 6 s on a loaded machine) for two periods: the wave
+    # travels head to tail and the body moves head-ward (measured 1.5 mm, 0.015 l; the preset's
+    # 40 × 8 × 1 over 2 s: 4.5 mm, 2.5 mm/s after the first period). On the isotropic floor
+    # (μ = 0.15) the same wave moves it tail-ward (−2.2 mm): the advance is the anisotropy's.
+    from elastoslide.cli import PRESETS
+    from elastoslide.config import load_config
+
+    cfg = load_config(PRESETS / "round_snake.toml")
+    assert isinstance(cfg.body, es.RoundBeam) and cfg.floor.contact == "unilateral"
+    assert cfg.body.radii.min() < cfg.body.radii.max()  # tapered
+    body = es.RoundBeam(length=cfg.body.length, divisions=(10, 8, 1), profile=cfg.body.profile)
+
+    def advance(floor):
+        res = es.Simulation(body, cfg.material, floor, cfg.loads, gravity=G).run(t_end=1.0, output_interval=0.05)
+        return res.com[-1, 2] - res.com[0, 2]
+
+    snake, isotropic = advance(cfg.floor), advance(es.RoughPlane(mu=0.15, contact="unilateral"))
+    record_validation("round_snake_preset.headward_advance", snake / 0.1, tolerance=5e-3, relation="above")
+    assert isotropic < 0 < snake
+
+
 def preset_speed(name, divisions, floor=None, loads=None, tolerance_factor=1.0):
     """The CoM speed of a snake preset over its third and fourth periods (t = 1–2 s), along
     (X, Z), in body lengths a period, on a coarse mesh: the run of `name` with its floor and
