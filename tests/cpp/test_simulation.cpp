@@ -10,6 +10,7 @@
 
 #include "elastoslide/loads/moment_field.hpp"
 #include "elastoslide/mesh/box_mesh.hpp"
+#include "elastoslide/mesh/round_beam_mesh.hpp"
 #include "elastoslide/model/simulation.hpp"
 #include "validation_record.hpp"
 
@@ -181,17 +182,24 @@ struct FreeFreeMode {
   }
 };
 
-// ω₁ = (βl)² √(EI / (ρ A l⁴)) of the free-free paper beam.
-Scalar first_bending_frequency() {
-  const Scalar l = 0.1, b = 0.005;
-  return std::pow(4.730040745, 2) * std::sqrt(paper.young * b * b * b * b / 12 / (paper.density * b * b * l * l * l * l));
+// ω₁ = (βl)² √(EI / (ρ A l⁴)) of a free-free beam of the paper's material: length l [m],
+// section area A [m²], second moment I [m⁴].
+Scalar first_bending_frequency(Scalar l, Scalar area, Scalar inertia) {
+  return std::pow(4.730040745, 2) * std::sqrt(paper.young * inertia / (paper.density * area * std::pow(l, 4)));
 }
 
-// The paper beam (no floor, no gravity) set in motion from its undeformed state by the
-// first mode's velocity field with Saint-Venant's section kinematics (x, y from the
-// section centroid), v = ω₁ A [w + ν/2 w'' (x² − y²), ν w'' x y, −w' x]: a release
-// whose tip amplitude is 2A.
-std::unique_ptr<Simulation> released_beam(const HexMesh& mesh, Scalar amplitude, Scalar dt) {
+// The paper beam's, b = h = 0.005, l = 0.1.
+Scalar first_bending_frequency() {
+  const Scalar b = 0.005;
+  return first_bending_frequency(0.1, b * b, b * b * b * b / 12);
+}
+
+// A beam of length 0.1 (no floor, no gravity) set in motion from its undeformed state by the
+// first mode's velocity field at frequency ω with Saint-Venant's section kinematics (x, y
+// from the section centroid at height `centroid_y`), v = ω A [w + ν/2 w'' (x² − y²), ν w'' x y,
+// −w' x]: a release whose tip amplitude is 2A.
+std::unique_ptr<Simulation> released_beam(const HexMesh& mesh, Scalar amplitude, Scalar dt,
+                                          Scalar omega = first_bending_frequency(), Scalar centroid_y = 0.0025) {
   SimulationOptions options;
   options.integrator = trapezoidal();
   options.steps.dt_max = dt;
@@ -199,10 +207,10 @@ std::unique_ptr<Simulation> released_beam(const HexMesh& mesh, Scalar amplitude,
   auto sim = std::make_unique<Simulation>(mesh, StVenantKirchhoff(paper), ElementTechnology::stabilized, std::nullopt,
                                           DynamicLoads{}, options);
   const FreeFreeMode mode(0.1);
-  const Scalar nu = paper.poisson, speed = first_bending_frequency() * amplitude;
+  const Scalar nu = paper.poisson, speed = omega * amplitude;
   NodeArray v0 = NodeArray::Zero(mesh.num_nodes(), 3);
   for (Index n = 0; n < mesh.num_nodes(); ++n) {
-    const Scalar x = mesh.nodes(n, 0), y = mesh.nodes(n, 1) - 0.0025, z = mesh.nodes(n, 2);
+    const Scalar x = mesh.nodes(n, 0), y = mesh.nodes(n, 1) - centroid_y, z = mesh.nodes(n, 2);
     v0(n, 0) = speed * (mode.value(z) + 0.5 * nu * mode.curvature(z) * (x * x - y * y));
     v0(n, 1) = speed * nu * mode.curvature(z) * x * y;
     v0(n, 2) = -speed * mode.slope(z) * x;
@@ -210,6 +218,30 @@ std::unique_ptr<Simulation> released_beam(const HexMesh& mesh, Scalar amplitude,
   const NodeArray u0 = NodeArray::Zero(mesh.num_nodes(), 3);
   sim->initialize(&u0, &v0);
   return sim;
+}
+
+// The period of the released beam's lateral tip motion relative to the CoM: the mean spacing
+// of its downward zero crossings over `steps` steps of T/100 (T = 2π/ω), -1 with fewer than 3.
+Scalar measured_first_period(const HexMesh& mesh, Scalar omega, Scalar centroid_y, int steps) {
+  const Scalar dt = 2 * M_PI / omega / 100;
+  const auto sim = released_beam(mesh, 0.5e-3, dt, omega, centroid_y);
+  const std::vector<Index> head = mesh.node_set("head");
+  auto signal = [&](const Snapshot& s) {
+    Scalar x = 0;
+    for (Index n : head) x += s.displacement(n, 0) / head.size();
+    return x - s.com[0];
+  };
+  std::vector<Scalar> crossings;
+  Scalar previous = signal(sim->snapshot()), t_previous = 0;
+  for (int k = 1; k <= steps; ++k) {
+    sim->advance(k * dt);
+    const Scalar now = signal(sim->snapshot());
+    if (previous > 0 && now <= 0) crossings.push_back(t_previous + dt * previous / (previous - now));
+    previous = now;
+    t_previous = sim->time();
+  }
+  if (crossings.size() < 3) return -1;
+  return (crossings.back() - crossings.front()) / (crossings.size() - 1);
 }
 
 TEST(FloatingBeam, TrapezoidalRuleConservesEnergy) {
@@ -231,29 +263,34 @@ TEST(FloatingBeam, TrapezoidalRuleConservesEnergy) {
 
 TEST(FloatingBeam, FirstBendingPeriodIsEulerBernoulli) {
   // Mesh 80×2×2; downward zero crossings of the tip's lateral motion relative to the CoM.
-  const Scalar period = 2 * M_PI / first_bending_frequency(), dt = period / 100;
-  const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 80, 2, 2);
-  const auto sim = released_beam(mesh, 0.5e-3, dt);
-  const std::vector<Index> head = mesh.node_set("head");
-  auto signal = [&](const Snapshot& s) {
-    Scalar x = 0;
-    for (Index n : head) x += s.displacement(n, 0) / head.size();
-    return x - s.com[0];
-  };
-  std::vector<Scalar> crossings;
-  Scalar previous = signal(sim->snapshot()), t_previous = 0;
-  for (int k = 1; k <= 400; ++k) {
-    sim->advance(k * dt);
-    const Scalar now = signal(sim->snapshot());
-    if (previous > 0 && now <= 0) crossings.push_back(t_previous + dt * previous / (previous - now));
-    previous = now;
-    t_previous = sim->time();
-  }
-  ASSERT_GE(crossings.size(), 3u);
-  const Scalar measured = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+  const Scalar period = 2 * M_PI / first_bending_frequency();
+  const Scalar measured = measured_first_period(make_beam_mesh(0.1, 0.005, 0.005, 80, 2, 2),
+                                                first_bending_frequency(), 0.0025, 400);
+  ASSERT_GT(measured, 0) << "fewer than 3 zero crossings";
   validation::near_relative("floating_beam.first_period", measured, period, 0.03, "s");
   std::cout << "[free vibration 80x2x2] period " << measured * 1e3 << " ms, Euler-Bernoulli " << period * 1e3
             << " ms (" << 100 * (measured / period - 1) << " %)\n";
+}
+
+TEST(FloatingBeam, RoundBeamPeriodIsEulerBernoulliOfItsSection) {
+  // l = 0.1, r = 1.25 mm (l/d = 40: the shear and rotary-inertia corrections to Euler–Bernoulli
+  // are ~0.2 %), mesh 40 along × 8 around × 1 across the ring. Reference: Euler–Bernoulli with
+  // the E I and ρ A of the mesh's section, the regular octagon inscribed in the circle (closed
+  // form, exact to round-off: test_round_beam_mesh): I = (n/24) r⁴ sin(2π/n) (2 + cos(2π/n)),
+  // A = (n/2) r² sin(2π/n). The disk's √(I/A) is the n → ∞ limit, 5.0 % above the octagon's
+  // (1.3 % at 16 around): geometry, not error. What the 2 % bounds is the element's error in
+  // bending on the O-grid (0.8 % in statics on this mesh) and the mesh's along Z.
+  const Scalar r = 0.00125, n = 8, a = 2 * M_PI / n;
+  const Scalar area = n / 2 * r * r * std::sin(a), inertia = n / 24 * std::pow(r, 4) * std::sin(a) * (2 + std::cos(a));
+  const Scalar omega = first_bending_frequency(0.1, area, inertia);
+  const HexMesh mesh = make_round_beam_mesh(0.1, std::vector<Scalar>(41, r), 8, 1);
+  const Scalar measured = measured_first_period(mesh, omega, r, 400), period = 2 * M_PI / omega;
+  ASSERT_GT(measured, 0) << "fewer than 3 zero crossings";
+  validation::near_relative("floating_beam.round_first_period", measured, period, 0.02, "s");
+  const Scalar disk = 2 * M_PI / first_bending_frequency(0.1, M_PI * r * r, M_PI * std::pow(r, 4) / 4);
+  std::cout << "[free vibration round 40 x 8 around x 1] period " << measured * 1e3 << " ms, Euler-Bernoulli "
+            << period * 1e3 << " ms (" << 100 * (measured / period - 1) << " %; of the disk " << disk * 1e3
+            << " ms)\n";
 }
 
 // A paper-like run: the paper's beam and data, μ = 1, one torque at the tail,

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "elastoslide/mesh/box_mesh.hpp"
+#include "elastoslide/mesh/round_beam_mesh.hpp"
 #include "elastoslide/model/static_solver.hpp"
 #include "validation_record.hpp"
 
@@ -68,30 +69,35 @@ INSTANTIATE_TEST_SUITE_P(ElementsAndMaterials, PatchTest,
                                             ::testing::Bool()),
                          [](const auto& info) { return case_name(std::get<0>(info.param), std::get<1>(info.param)); });
 
+// b⁴/12 of a square section of side b [m].
+Scalar square_inertia(Scalar b) { return b * b * b * b / 12; }
+
 struct RollUp {
   StaticResult result;
   Scalar length;
   std::vector<Index> head;
-  // Distance of the head centroid from the elastica tip at kept step k, over l.
-  Scalar tip_error(std::size_t k, const HexMesh& mesh) const {
+  // Distance of the head centroid from the elastica tip at kept step k, over l; the end angle
+  // θ = 2π f · scale at load factor f (scale: the moment's fraction of 2π E I / l, times the
+  // reference I over the section's).
+  Scalar tip_error(std::size_t k, const HexMesh& mesh, Scalar scale = 1) const {
     Vec3 tip = Vec3::Zero();
     for (Index n : head) tip += (mesh.nodes.row(n) + result.displacements[k].row(n)).transpose() / head.size();
-    const Scalar theta = 2 * M_PI * result.load_factors[k];
+    const Scalar theta = 2 * M_PI * result.load_factors[k] * scale;
     const Scalar x = length * (1 - std::cos(theta)) / theta, z = length * std::sin(theta) / theta;
     return std::hypot(tip[0] - x, tip[2] - z) / length;
   }
 };
 
-// Clamped tail, follower moment M = 2π E I / l at the head in `steps` load steps.
-RollUp roll_up(const HexMesh& mesh, const Material& law, ElementTechnology technology, Scalar length, Scalar width,
-               Scalar height, int steps) {
+// Clamped tail, follower moment M = fraction · 2π E I / l at the head in `steps` load steps;
+// I [m⁴] the reference second moment about Y.
+RollUp roll_up(const HexMesh& mesh, const Material& law, ElementTechnology technology, Scalar length, Scalar inertia,
+               int steps, Scalar fraction = 1) {
   std::vector<NodeComponent> clamp;
   for (Index n : mesh.node_set("tail"))
     for (int i = 0; i < 3; ++i) clamp.push_back({n, i});
   const Model model(mesh, law, technology, clamp, {SectionCouple(mesh, mesh.face_set("head"))});
-  const Scalar inertia = width * width * width * height / 12;  // bending about Y
   LoadState loads;
-  loads.couple_moments = {2 * M_PI * constants_of(law).young * inertia / length};
+  loads.couple_moments = {fraction * 2 * M_PI * constants_of(law).young * inertia / length};
   StaticOptions options;
   options.steps = steps;
   return {solve_static(model, loads, options), length, mesh.node_set("head")};
@@ -100,7 +106,7 @@ RollUp roll_up(const HexMesh& mesh, const Material& law, ElementTechnology techn
 TEST(RollUp, SlenderBeamFollowsTheElastica) {
   // l = 0.1, b = h = 0.001, ν = 0, mesh 50×1×1, 20 steps: tip within 1 % of l at θ = π/2, π, 3π/2, 2π.
   const HexMesh mesh = make_beam_mesh(0.1, 0.001, 0.001, 50, 1, 1);
-  const RollUp r = roll_up(mesh, material(false, 1.7e8, 0.0), ElementTechnology::stabilized, 0.1, 0.001, 0.001, 20);
+  const RollUp r = roll_up(mesh, material(false, 1.7e8, 0.0), ElementTechnology::stabilized, 0.1, square_inertia(0.001), 20);
   ASSERT_TRUE(r.result.completed) << r.result.failure;
   for (std::size_t k : {4u, 9u, 14u, 19u}) {
     const int quarter_turns = static_cast<int>(std::lround(4 * r.result.load_factors[k]));
@@ -113,10 +119,38 @@ TEST(RollUp, SlenderBeamFollowsTheElastica) {
   EXPECT_NEAR(r.result.couple_angles.back()[0], 2 * M_PI, 0.01 * 2 * M_PI);
 }
 
+TEST(RollUp, RoundBeamBendsAtTheCurvatureOfItsSection) {
+  // l = 0.1, r = 0.5 mm (l/d = 100), ν = 0, mesh 50 along × 16 around × 2 across the ring;
+  // follower head moment up to M = (π/2) E I_disk / l, I_disk = π r⁴/4, in 5 steps. Reference:
+  // the elastica of curvature κ = M / (E I) with the I of the mesh's section, the regular
+  // 16-gon inscribed in the circle, (n/24) r⁴ sin(2π/n) (2 + cos(2π/n)) = 0.950 I_disk (closed
+  // form, exact to round-off: test_round_beam_mesh). The polygon's shortfall is geometry, not
+  // error: against I_disk the angle runs 5.3 % ahead, shrinking as n⁻² (1.3 % at 32 around).
+  // What the 2 % bounds (end angle; head centroid from the elastica's tip, over l) is the
+  // element's error in bending on the O-grid (measured 0.4 %; 4 % with 1 element across the ring).
+  const Scalar r = 0.0005, n = 16, a = 2 * M_PI / n, quarter = 0.25;
+  const Scalar disk = M_PI * std::pow(r, 4) / 4, polygon = n / 24 * std::pow(r, 4) * std::sin(a) * (2 + std::cos(a));
+  const HexMesh mesh = make_round_beam_mesh(0.1, std::vector<Scalar>(51, r), 16, 2);
+  const RollUp ru = roll_up(mesh, material(false, 1.7e8, 0.0), ElementTechnology::stabilized, 0.1, disk, 5, quarter);
+  ASSERT_TRUE(ru.result.completed) << ru.result.failure;
+  const Scalar scale = quarter * disk / polygon;  // θ = 2π f · scale at load factor f
+  for (std::size_t k : {2u, 4u}) {
+    const Scalar f = ru.result.load_factors[k], theta = 2 * M_PI * f * scale;
+    const Scalar angle = ru.result.couple_angles[k][0];
+    std::cout << "[roll-up round 50 x 16 around x 2] theta/pi = " << theta / M_PI
+              << "  end angle / (M l / E I_polygon) - 1 = " << angle / theta - 1
+              << "  (/ (M l / E I_disk) - 1 = " << angle / (2 * M_PI * f * quarter) - 1
+              << ")  tip error / l = " << ru.tip_error(k, mesh, scale) << "\n";
+    const std::string step = std::to_string(k + 1) + "_of_5";
+    validation::near_relative("roll_up.round_end_angle_" + step, angle, theta, 0.02, "rad");
+    validation::below("roll_up.round_tip_error_" + step, ru.tip_error(k, mesh, scale), 0.02);
+  }
+}
+
 TEST(RollUp, PlainElementLocksOnTheSlenderBeam) {
   // Same problem, full-integration element: parasitic shear makes it ~3× too stiff.
   const HexMesh mesh = make_beam_mesh(0.1, 0.001, 0.001, 50, 1, 1);
-  const RollUp r = roll_up(mesh, material(false, 1.7e8, 0.0), ElementTechnology::plain, 0.1, 0.001, 0.001, 20);
+  const RollUp r = roll_up(mesh, material(false, 1.7e8, 0.0), ElementTechnology::plain, 0.1, square_inertia(0.001), 20);
   ASSERT_TRUE(r.result.completed) << r.result.failure;
   const Scalar error = r.tip_error(9, mesh);  // θ = π
   std::cout << "[roll-up 50x1x1 plain] theta/pi = 1  tip error / l = " << error
@@ -157,7 +191,7 @@ class PaperBeamRollUp : public ::testing::TestWithParam<std::tuple<bool, Element
 TEST_P(PaperBeamRollUp, ElasticaUpToTwoPi) {
   const auto [neo_hookean, technology] = GetParam();
   const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 40, 2, 2);
-  const RollUp r = roll_up(mesh, material(neo_hookean, 1.7e8, 0.48), technology, 0.1, 0.005, 0.005, 40);
+  const RollUp r = roll_up(mesh, material(neo_hookean, 1.7e8, 0.48), technology, 0.1, square_inertia(0.005), 40);
   const std::size_t kept = r.result.load_factors.size();
   std::cout << "[roll-up 40x2x2 " << (technology == ElementTechnology::plain ? "plain " : "stabilized ")
             << (neo_hookean ? "NeoHookean" : "StVenantKirchhoff") << "] load reached M/M_2pi = "
