@@ -117,8 +117,8 @@ def test_plot_3d_writes_the_3d_views(run_dir):
     (lambda d: d["body"].update(profile={"z": [0.0, 0.1], "width": [0.005, 0.002], "height": [0.005, 0.005]}),
      "give the section as width and height or as profile, not both"),
     (lambda d: [d["body"].pop("width"), d["body"].pop("height"),
-                d["body"].update(profile={"z": [0.0, 0.1], "width": [0.005, float("nan")], "height": [0.005, 0.005]})],
-     "width at section 10"),
+                d["body"].update(profile={"z": [0.0, 0.1], "width": [0.005, -0.001], "height": [0.005, 0.005]})],
+     "width at section 9 (Z = 0.09 m) must be finite and positive [m], got -0.0004"),  # the first below 0
 ])
 def test_bad_configurations_name_the_key(edit, message):
     data = tomllib.loads(SMALL)
