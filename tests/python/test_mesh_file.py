@@ -126,7 +126,8 @@ def test_a_configuration_reads_its_mesh_file_relative_to_itself(tmp_path):
         for k, name in enumerate(GROUPS)}))
     # Program I (end torques at the tail and the head) on the file's body.
     paper = (PRESETS / "paper_program_I.toml").read_text()
-    text = re.sub(r"\[body\][^\[]*", '[body]\nshape = "file"\nfile = "meshes/beam.inp"\n\n', paper)
+    text = re.sub(r"^\[body\].*?\n(?=\[)", '[body]\nshape = "file"\nfile = "meshes/beam.inp"\n\n', paper,
+                  flags=re.S | re.M)
     (tmp_path / "run.toml").write_text(text)
     config = load_config(tmp_path / "run.toml")
     np.testing.assert_allclose(config.body.nodes, body.nodes, rtol=1e-12, atol=1e-15)
