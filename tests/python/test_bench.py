@@ -132,7 +132,7 @@ def test_scaling(report):
 
 def test_workloads(report):
     cases = {c["name"]: c for c in report["workloads"]["cases"]}
-    assert set(cases) == {f"W{k}" for k in range(1, 10)}
+    assert set(cases) == {f"W{k}" for k in range(1, 11)}
     for name, c in cases.items():
         assert c["completed"] and c["reference_completed"], name
         for key in ("wall_seconds", "steps", "newton_iterations", "factorizations", "min_step", "max_step"):
