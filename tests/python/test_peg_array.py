@@ -24,19 +24,18 @@ def head_ward_speed(res, start):
 
 @pytest.mark.validation
 def test_pegs_let_a_muscle_wave_move_the_body_on_a_near_frictionless_floor(record_validation):
-    # The preset to t = 0.7 s (its t_end is 1.5 s), with the gates the body reaches by then
-    # (Z ≤ 0.15 m; the head is at Z ≈ 0.13 m at 0.7 s): the gates pin the body's inflection
-    # points, so that its bends travel tail-ward along it only as fast as it slides head-ward
-    # through them. From the end of the envelope's ramp (0.25 s) the body locks onto the
-    # wave within 0.2 s; over t = 0.45–0.7 s (half a period: the gates repeat every half
-    # wavelength) it moves at λ/T = 0.1 m/s (measured 0.1003; the preset's 0.1001 over
-    # t = 0.5–1.5 s). Bound: half of it. Both runs: 25 s of CPU time.
+    # The preset to t = 1 s (its t_end is 1.5 s): the gates pin the body's inflection points,
+    # so that its bends travel tail-ward along it only as fast as it slides head-ward through
+    # them. From the end of the envelope's ramp (0.25 s) the body locks onto the wave; over
+    # t = 0.7–1.0 s it moves at λ/T = 0.1 m/s (measured 0.096; the preset's 0.1001 over
+    # t = 0.5–1.5 s). The window is late enough to be robust: moving the pegs by 1e-6 of
+    # their X gives 0.097 and 0.103, where an earlier window (0.45–0.7 s, before every
+    # start locks on) gave 0.104 and −0.023. Bound: half of λ/T.
     config = load_config(PRESET)
     wave = config.source["loads"][0]["moment"]
     wave_speed = abs(wave["wavelength"]) / wave["period"]
-    config.obstacles = [peg for peg in config.obstacles if peg.z <= 0.15]
-    res = run(config, t_end=0.7)
-    with_pegs = head_ward_speed(res, 0.45)
+    res = run(config, t_end=1.0)
+    with_pegs = head_ward_speed(res, 0.7)
     record_validation("peg_array.speed_with_pegs", with_pegs, tolerance=0.5 * wave_speed, relation="above",
                       unit="m/s")
     # No peg lets the body through: the deepest penetration stays below a hundredth of the
@@ -44,9 +43,9 @@ def test_pegs_let_a_muscle_wave_move_the_body_on_a_near_frictionless_floor(recor
     assert min(peg.gap.min() for peg in res.obstacles) > -7.5e-6
     # It stays in the corridor: its CoM within 1 mm of the axis (measured 0.4 mm).
     assert np.abs(res.com[:, 0]).max() < 1e-3
-    # Without the pegs: the same wave on the same floor, over the same interval (measured
-    # −0.8 mm/s, the preset's −0.8 mm/s over 0.5–1.5 s: 0.8 % of the speed with them).
+    # Without the pegs: the same wave on the same floor, over the same interval (the preset
+    # without pegs: −0.8 mm/s over 0.5–1.5 s, 0.8 % of the speed with them).
     config.obstacles = []
-    without_pegs = head_ward_speed(run(config, t_end=0.7), 0.45)
+    without_pegs = head_ward_speed(run(config, t_end=1.0), 0.7)
     record_validation("peg_array.speed_ratio_without_pegs", abs(without_pegs) / with_pegs, tolerance=0.1,
                       unit="of the speed with the pegs")
