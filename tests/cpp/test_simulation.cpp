@@ -272,25 +272,21 @@ TEST(FloatingBeam, FirstBendingPeriodIsEulerBernoulli) {
             << " ms (" << 100 * (measured / period - 1) << " %)\n";
 }
 
-TEST(FloatingBeam, RoundBeamPeriodIsEulerBernoulliOfItsSection) {
+TEST(FloatingBeam, RoundBeamPeriodIsEulerBernoulliOfTheDisk) {
   // l = 0.1, r = 1.25 mm (l/d = 40: the shear and rotary-inertia corrections to Euler–Bernoulli
   // are ~0.2 %), mesh 40 along × 8 around × 1 across the ring. Reference: Euler–Bernoulli with
-  // the E I and ρ A of the mesh's section, the regular octagon inscribed in the circle (closed
-  // form, exact to round-off: test_round_beam_mesh): I = (n/24) r⁴ sin(2π/n) (2 + cos(2π/n)),
-  // A = (n/2) r² sin(2π/n). The disk's √(I/A) is the n → ∞ limit, 5.0 % above the octagon's
-  // (1.3 % at 16 around): geometry, not error. What the 2 % bounds is the element's error in
-  // bending on the O-grid (0.8 % in statics on this mesh) and the mesh's along Z.
-  const Scalar r = 0.00125, n = 8, a = 2 * M_PI / n;
-  const Scalar area = n / 2 * r * r * std::sin(a), inertia = n / 24 * std::pow(r, 4) * std::sin(a) * (2 + std::cos(a));
-  const Scalar omega = first_bending_frequency(0.1, area, inertia);
+  // the disk's E I = E π r⁴/4 and ρ A = ρ π r². The mesh's section is the octagon with the
+  // disk's I and 0.11 % less area (test_round_beam_mesh): what the 2 % bounds is the element's
+  // error in bending on the O-grid and the mesh's along Z.
+  const Scalar r = 0.00125;
+  const Scalar omega = first_bending_frequency(0.1, M_PI * r * r, M_PI * std::pow(r, 4) / 4);
   const HexMesh mesh = make_round_beam_mesh(0.1, std::vector<Scalar>(41, r), 8, 1);
-  const Scalar measured = measured_first_period(mesh, omega, r, 400), period = 2 * M_PI / omega;
+  const Scalar axis_y = 0.5 * mesh.nodes.col(1).maxCoeff();  // the polygon's centre
+  const Scalar measured = measured_first_period(mesh, omega, axis_y, 400), period = 2 * M_PI / omega;
   ASSERT_GT(measured, 0) << "fewer than 3 zero crossings";
   validation::near_relative("floating_beam.round_first_period", measured, period, 0.02, "s");
-  const Scalar disk = 2 * M_PI / first_bending_frequency(0.1, M_PI * r * r, M_PI * std::pow(r, 4) / 4);
   std::cout << "[free vibration round 40 x 8 around x 1] period " << measured * 1e3 << " ms, Euler-Bernoulli "
-            << period * 1e3 << " ms (" << 100 * (measured / period - 1) << " %; of the disk " << disk * 1e3
-            << " ms)\n";
+            << period * 1e3 << " ms (" << 100 * (measured / period - 1) << " %)\n";
 }
 
 // A paper-like run: the paper's beam and data, μ = 1, one torque at the tail,

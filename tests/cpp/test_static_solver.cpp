@@ -119,31 +119,27 @@ TEST(RollUp, SlenderBeamFollowsTheElastica) {
   EXPECT_NEAR(r.result.couple_angles.back()[0], 2 * M_PI, 0.01 * 2 * M_PI);
 }
 
-TEST(RollUp, RoundBeamBendsAtTheCurvatureOfItsSection) {
+TEST(RollUp, RoundBeamBendsAtTheCurvatureOfTheDisk) {
   // l = 0.1, r = 0.5 mm (l/d = 100), ν = 0, mesh 50 along × 16 around × 2 across the ring;
   // follower head moment up to M = (π/2) E I_disk / l, I_disk = π r⁴/4, in 5 steps. Reference:
-  // the elastica of curvature κ = M / (E I) with the I of the mesh's section, the regular
-  // 16-gon inscribed in the circle, (n/24) r⁴ sin(2π/n) (2 + cos(2π/n)) = 0.950 I_disk (closed
-  // form, exact to round-off: test_round_beam_mesh). The polygon's shortfall is geometry, not
-  // error: against I_disk the angle runs 5.3 % ahead, shrinking as n⁻² (1.3 % at 32 around).
-  // What the 2 % bounds (end angle; head centroid from the elastica's tip, over l) is the
-  // element's error in bending on the O-grid (measured 0.4 %; 4 % with 1 element across the ring).
-  const Scalar r = 0.0005, n = 16, a = 2 * M_PI / n, quarter = 0.25;
-  const Scalar disk = M_PI * std::pow(r, 4) / 4, polygon = n / 24 * std::pow(r, 4) * std::sin(a) * (2 + std::cos(a));
+  // the elastica of curvature κ = M / (E I_disk). The mesh's section is the 16-gon with the
+  // disk's I (test_round_beam_mesh), so what the 2 % bounds (end angle; head centroid from the
+  // elastica's tip, over l) is the element's error in bending on the O-grid (measured 0.4 %;
+  // 4 % with 1 element across the ring).
+  const Scalar r = 0.0005, quarter = 0.25;
+  const Scalar disk = M_PI * std::pow(r, 4) / 4;
   const HexMesh mesh = make_round_beam_mesh(0.1, std::vector<Scalar>(51, r), 16, 2);
   const RollUp ru = roll_up(mesh, material(false, 1.7e8, 0.0), ElementTechnology::stabilized, 0.1, disk, 5, quarter);
   ASSERT_TRUE(ru.result.completed) << ru.result.failure;
-  const Scalar scale = quarter * disk / polygon;  // θ = 2π f · scale at load factor f
   for (std::size_t k : {2u, 4u}) {
-    const Scalar f = ru.result.load_factors[k], theta = 2 * M_PI * f * scale;
+    const Scalar f = ru.result.load_factors[k], theta = 2 * M_PI * f * quarter;  // θ = M l / (E I_disk)
     const Scalar angle = ru.result.couple_angles[k][0];
     std::cout << "[roll-up round 50 x 16 around x 2] theta/pi = " << theta / M_PI
-              << "  end angle / (M l / E I_polygon) - 1 = " << angle / theta - 1
-              << "  (/ (M l / E I_disk) - 1 = " << angle / (2 * M_PI * f * quarter) - 1
-              << ")  tip error / l = " << ru.tip_error(k, mesh, scale) << "\n";
+              << "  end angle / (M l / E I_disk) - 1 = " << angle / theta - 1
+              << "  tip error / l = " << ru.tip_error(k, mesh, quarter) << "\n";
     const std::string step = std::to_string(k + 1) + "_of_5";
     validation::near_relative("roll_up.round_end_angle_" + step, angle, theta, 0.02, "rad");
-    validation::below("roll_up.round_tip_error_" + step, ru.tip_error(k, mesh, scale), 0.02);
+    validation::below("roll_up.round_tip_error_" + step, ru.tip_error(k, mesh, quarter), 0.02);
   }
 }
 

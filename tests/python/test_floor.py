@@ -199,9 +199,9 @@ def test_lifting_example_sidewinds_on_unilateral_contact(record_validation):
 def test_round_snake_example_moves_headward_on_unilateral_contact(record_validation):
     # examples/round_snake.toml (round, tapered, unilateral, friction 0.1 : 0.15 : 0.2) on a
     # coarse mesh (10 along × 8 around × 1, 6 s on a loaded machine) for two periods: the wave
-    # travels head to tail and the body moves head-ward (measured 1.5 mm, 0.015 l; the preset's
-    # 40 × 8 × 1 over 2 s: 4.5 mm, 2.5 mm/s after the first period). On the isotropic floor
-    # (μ = 0.15) the same wave moves it tail-ward (−2.2 mm): the advance is the anisotropy's.
+    # travels head to tail and the body moves head-ward (measured 0.81 mm, 0.008 l; the preset's
+    # 40 × 8 × 1 over 2 s: 2.9 mm, 1.6 mm/s after the first period). On the isotropic floor
+    # (μ = 0.15) the same wave moves it tail-ward (−1.7 mm): the advance is the anisotropy's.
     from elastoslide.cli import PRESETS
     from elastoslide.config import load_config
 

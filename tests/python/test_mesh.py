@@ -125,15 +125,23 @@ def test_tapered_beam_mass_and_com_are_the_profile_integrals():
     np.testing.assert_array_equal(body.nodes[body.node_set("bottom"), 1], 0.0)
 
 
+def disk_equivalent_circumradius(n):
+    """ρ / r of the regular n-gon with the disk's second moment (RoundBeam's docstring):
+    (n/24) ρ⁴ sin(2π/n) (2 + cos(2π/n)) = π r⁴ / 4."""
+    a = 2 * np.pi / n
+    return (np.pi / 4 / (n / 24 * np.sin(a) * (2 + np.cos(a)))) ** 0.25
+
+
 def test_tapered_round_beam_mass_and_com_are_the_profile_integrals():
     radii = [0.002, 0.003, 0.001]
     r = lambda z: np.interp(z, STATIONS, radii)  # noqa: E731
     n = 16
     body = es.RoundBeam(length=0.1, divisions=(20, n, 2), profile=r)
-    # The section is the regular n-gon inscribed in the circle r(Z) (RoundBeam's docstring):
-    # area (n/2) r² sin(2π/n), centroid at Y = r (the axis).
-    polygon = 0.5 * n * np.sin(2 * np.pi / n)
-    volume, first_z, first_y = profile_integrals(STATIONS, lambda z: polygon * r(z) ** 2, r)
+    # The section is the regular n-gon with circumradius ρ = c r(Z): area (n/2) ρ² sin(2π/n),
+    # centroid at Y = ρ (the axis).
+    c = disk_equivalent_circumradius(n)
+    polygon = 0.5 * n * np.sin(2 * np.pi / n) * c**2
+    volume, first_z, first_y = profile_integrals(STATIONS, lambda z: polygon * r(z) ** 2, lambda z: c * r(z))
     mass, com = body_mass_and_com(body)
     assert mass == pytest.approx(RHO * volume, rel=1e-12)
     np.testing.assert_allclose(com[1:], [first_y / volume, first_z / volume], rtol=1e-12)
@@ -153,10 +161,11 @@ def test_round_beam_sets_and_extent():
     x = body.nodes
     assert {"tail", "head", "surface", "bottom"} <= set(body.face_set_names)
     assert x[:, 1].min() == 0.0  # the lowest line on the floor
-    np.testing.assert_allclose(x.max(axis=0), [0.002, 0.004, 0.1], rtol=1e-14)
+    rho = 0.002 * disk_equivalent_circumradius(16)
+    np.testing.assert_allclose(x.max(axis=0), [rho, 2 * rho, 0.1], rtol=1e-14)
     surface = x[body.node_set("surface")]
-    np.testing.assert_allclose(np.hypot(surface[:, 0], surface[:, 1] - 0.002), 0.002, rtol=1e-14)
-    assert np.all(x[body.node_set("bottom"), 1] <= 0.002 * (1 + 1e-14))
+    np.testing.assert_allclose(np.hypot(surface[:, 0], surface[:, 1] - rho), rho, rtol=1e-14)
+    assert np.all(x[body.node_set("bottom"), 1] <= rho * (1 + 1e-14))
     assert len(body.face_set("bottom")) == 10 * 16 // 2
 
 

@@ -46,7 +46,8 @@ def test_gmsh_physical_groups_are_the_beams_sets(tmp_path):
 def test_abaqus_element_sets_of_a_round_beam(tmp_path):
     body = es.RoundBeam(length=0.1, radius=0.002, divisions=(4, 8, 1))
     # The lower half of the lateral surface: quads below the axis spanning two sections.
-    lower = lambda x: np.all(x[..., 1] <= 0.002 * (1 + 1e-12), axis=1) & (np.ptp(x[..., 2], axis=1) > 0)  # noqa: E731
+    axis = 0.5 * body.nodes[:, 1].max()
+    lower = lambda x: np.all(x[..., 1] <= axis * (1 + 1e-12), axis=1) & (np.ptp(x[..., 2], axis=1) > 0)  # noqa: E731
     points, blocks = beam_file_mesh(body, {"bottom": lower})
     # An element set per group (meshio's cell_sets: per block, the ids of the cells in it).
     meshio.write(tmp_path / "rod.inp", meshio.Mesh(points, blocks, cell_sets={

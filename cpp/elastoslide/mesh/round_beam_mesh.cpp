@@ -18,6 +18,14 @@ using Point2 = Eigen::Matrix<Scalar, 2, 1>;  // (X, Y) in a section
 // in size for n_radial ≈ n_around / 8.
 constexpr Scalar centre_fraction = 0.5;
 
+// The circumradius, over r, of the regular n-gon whose centroidal second moment
+// (n/24) ρ⁴ sin(2π/n) (2 + cos(2π/n)) is the disk's π r⁴/4: straight-edged elements cannot
+// follow the circle, and a beam's bending, the quantity it exists for, follows I.
+Scalar disk_equivalent_circumradius(Index n) {
+  const Scalar a = 2 * M_PI / Scalar(n);
+  return std::pow(M_PI / 4 / (Scalar(n) / 24 * std::sin(a) * (2 + std::cos(a))), 0.25);
+}
+
 // (x, y) turned by `quadrant` quarter turns counter-clockwise, exactly (no trigonometry:
 // the axis nodes land exactly on the axes, the lowest on Y = 0).
 Point2 quarter_turns(Point2 p, Index quadrant) {
@@ -113,10 +121,11 @@ HexMesh make_round_beam_mesh(Scalar length, const std::vector<Scalar>& radii, In
   }
 
   const DiskGrid grid = disk_grid(m, n_radial);
+  const Scalar circumradius = disk_equivalent_circumradius(n_around);
   const Index np = static_cast<Index>(grid.points.size()), nq = static_cast<Index>(grid.quads.size());
   NodeArray nodes((nz + 1) * np, 3);
   for (Index k = 0; k <= nz; ++k) {
-    const Scalar r = radii[k];
+    const Scalar r = circumradius * radii[k];
     for (Index p = 0; p < np; ++p) {
       nodes(k * np + p, 0) = r * grid.points[p][0];
       nodes(k * np + p, 1) = r + r * grid.points[p][1];

@@ -10,16 +10,18 @@
 namespace elastoslide {
 
 /// Round beam of length `length` [m] with `radii.size() − 1` elements along Z: section k
-/// (Z_k = l·k/nz) is the disk of radius r_k centred on (X, Y) = (0, r_k), so its lowest
-/// line lies on the plane Y = 0 for any profile r(Z).
+/// (Z_k = l·k/nz) stands for the disk of radius r_k. Its elements have straight edges, so
+/// the section is a regular n_around-gon: the one with the disk's second moment π r⁴/4,
+/// its vertices on the circle of radius ρ_k = c_n r_k, c_n = (π/4 / ((n/24) sin(2π/n)
+/// (2 + cos(2π/n))))^¼ (1.0130 at n = 16, 1.0533 at 8), centred on (X, Y) = (0, ρ_k), so its
+/// lowest node lies on the plane Y = 0 for any profile r(Z). Its area (n/2) ρ² sin(2π/n)
+/// is then within 0.007 % (n = 16) and 0.11 % (n = 8) of π r²: bending stiffness EI and,
+/// nearly, mass ρA are the disk's, and so the bending frequencies √(EI/ρA).
 ///
-/// The O-grid of each section: a centre square with corners on the axes at a = r/2 from
+/// The O-grid of each section: a centre square with corners on the axes at a = ρ/2 from
 /// the centre (m × m elements, m = n_around / 4) and four ring blocks (m × n_radial)
-/// from its sides out to the circle, whose n_around boundary nodes lie on the circle at
-/// equal angles (a node on each axis: the lowest at Y = 0). The section is thus the
-/// inscribed regular n_around-gon: area (n/2) r² sin(2π/n) and second moment
-/// (n/24) r⁴ sin(2π/n) (2 + cos(2π/n)), both below the disk's π r² and π r⁴/4
-/// (by 2.6 % and 5.0 % for n = 16, 0.64 % and 1.3 % for n = 32).
+/// from its sides out to the circle of radius ρ, whose n_around boundary nodes lie on it at
+/// equal angles (a node on each axis: the lowest at Y = 0).
 ///
 /// Nodes and elements are numbered section by section along Z, as make_beam_mesh().
 /// Sets (node set and face set of the same name):

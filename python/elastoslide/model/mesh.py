@@ -157,13 +157,13 @@ class Beam(HexMesh):
 
 class RoundBeam(HexMesh):
     """A beam of round cross-section along Z: in every section an O-grid of the disk (a
-    centre square and four ring blocks), the disk of radius r(Z) centred on (X, Y) = (0, r),
-    so its lowest line lies on the plane Y = 0.
+    centre square and four ring blocks), standing for the disk of radius r(Z).
 
-    The section is the regular polygon inscribed in the circle, with ``n_around`` nodes on
-    it: its area and second moment fall short of the disk's π r² and π r⁴ / 4 by 2.6 % and
-    5.0 % at n_around = 16, 0.64 % and 1.3 % at 32 (the bending stiffness and the mass follow
-    the polygon; the frequency √(EI / ρA) only by 1.3 % and 0.3 %).
+    Straight-edged elements cannot follow the circle, so the section is the regular
+    ``n_around``-gon with the disk's second moment π r⁴ / 4: its vertices lie on a circle
+    1.3 % beyond r at n_around = 16 (5.3 % at 8), centred on (X, Y) = (0, ρ) so that its
+    lowest node is on the plane Y = 0. Its area is within 0.007 % (16) and 0.11 % (8) of
+    π r²: the bending stiffness, the mass and the bending frequencies are the disk's.
 
     Parameters
     ----------
