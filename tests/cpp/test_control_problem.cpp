@@ -7,7 +7,9 @@
 // (b) a muscle travelling wave (amplitude, period, wavelength, phase) on a soft
 //     Neo-Hookean body;
 // (c) a coarse beam with every objective term, their sum and each term's own gradient
-//     (dJ_k/dθ, what a constraint's Jacobian reads).
+//     (dJ_k/dθ, what a constraint's Jacobian reads);
+// (d) the paper beam's end torques on body-frame friction 1 : 1.5 : 2 (forward : backward :
+//     lateral), both anisotropic forms, with the friction dissipation among the terms.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -231,6 +233,43 @@ TEST(ControlGradient, MuscleWaveOnASoftNeoHookeanBody) {
                     gradient_error(problem, theta, theta.cwiseAbs(), 1e-5, "muscle wave, Neo-Hookean"), 1e-5);
 }
 
+namespace {
+
+// The snake floor of examples/snake_anisotropic.toml, in either form.
+RoughPlane snake_floor(AnisotropicForm form, ContactKind contact = ContactKind::bilateral) {
+  return RoughPlane(FrictionCoefficients{1.0, 1.5, 2.0}, 1e-4, NormalPressure::weight, FrictionLaw::paper, form,
+                    contact);
+}
+
+Objective four_terms_and_dissipation() {
+  std::vector<ObjectiveTerm> terms = four_terms().terms();
+  terms.push_back({ObjectiveKind::friction_dissipation, 1e3, Vec2::Zero()});
+  return Objective(terms);
+}
+
+}  // namespace
+
+TEST(ControlGradient, SplineEndTorquesOnBodyFrameFrictionDirectionForm) {
+  // The step Jacobian holds the friction's turn with the body's axis, ∂f/∂u, and its
+  // non-symmetric ∂f/∂v (solved by LU); the dissipation's gradient the axis term too.
+  const ControlProblem problem =
+      end_torques(bossak(), 0, 0.1, four_terms_and_dissipation(), snake_floor(AnisotropicForm::direction));
+  validation::below("control_gradient.body_frame_direction",
+                    gradient_error(problem, torques(), VecX::Constant(10, 1e-3), 1e-5, "body-frame 'direction'"),
+                    1e-5);
+}
+
+TEST(ControlGradient, SplineEndTorquesOnBodyFrameFrictionPerAxisForm) {
+  // The per-axis law has a kink in each component's derivative at |v_i| = ε, so more points
+  // cross one under a perturbation: the quotients' O(δ) error is 5.4e-4 at δ = 1e-4 and
+  // 1.3e-4 at 1e-5, 2.2e-8 at δ = 1e-6 (the gradient's own error is below that).
+  const ControlProblem problem =
+      end_torques(bossak(), 0, 0.1, four_terms_and_dissipation(), snake_floor(AnisotropicForm::per_axis));
+  validation::below("control_gradient.body_frame_per_axis",
+                    gradient_error(problem, torques(), VecX::Constant(10, 1e-3), 1e-6, "body-frame 'per_axis'"),
+                    1e-5);
+}
+
 TEST(ControlProblem, BadInputNamesTheProblem) {
   const ControlProblem problem = end_torques(hht(-0.1), 1e-2, 0.02);
   EXPECT_THROW(problem.evaluate(VecX::Zero(3), false), InputError);
@@ -238,11 +277,9 @@ TEST(ControlProblem, BadInputNamesTheProblem) {
   EXPECT_THROW(problem.evaluate(VecX::Zero(10), false, {0.01}), InputError);
   const ControlProblem midpoint_run = end_torques(midpoint(), 1e-2, 0.02);
   EXPECT_THROW(midpoint_run.evaluate(VecX::Zero(10), true), InputError);
-  const ControlProblem snake_floor =
-      end_torques(bossak(), 1e-2, 0.02, four_terms(),
-                  RoughPlane(FrictionCoefficients{1.0, 1.5, 2.0}, 1e-4, NormalPressure::weight, FrictionLaw::paper,
-                             AnisotropicForm::direction));
-  EXPECT_THROW(snake_floor.evaluate(VecX::Zero(10), true), InputError);  // body-frame friction: not differentiated
-  EXPECT_NO_THROW(snake_floor.evaluate(VecX::Zero(10), false));           // its value is
+  const ControlProblem unilateral =
+      end_torques(bossak(), 1e-2, 0.02, four_terms(), snake_floor(AnisotropicForm::direction, ContactKind::unilateral));
+  EXPECT_THROW(unilateral.evaluate(VecX::Zero(10), true), InputError);  // unilateral contact: not differentiated
+  EXPECT_NO_THROW(unilateral.evaluate(VecX::Zero(10), false));           // its value is
   EXPECT_THROW(Objective({{ObjectiveKind::mean_speed, 1, Vec2(1, 0), 0.0}}), InputError);  // no window
 }

@@ -106,6 +106,7 @@ void FloorContact::add_forces(const NodeArray& u, const VecX& v, VecX& residual,
   damping_.resize(zone_.nodes().size());
   forces_.resize(zone_.nodes().size());
   const bool body_frame = plane_.body_frame();
+  if (tangent && body_frame && !symmetric) axis_stiffness_.assign(zone_.nodes().size(), Mat2::Zero());
   for (std::size_t c = 0; c < zone_.nodes().size(); ++c) {
     const Index node = zone_.nodes()[c];
     const Vec2 at = place(u, c);
@@ -147,6 +148,7 @@ void FloorContact::add_forces(const NodeArray& u, const VecX& v, VecX& residual,
         if (eq[j] >= 0) tangent->valuePtr()[slots_[c][2 * i + j]] += tangent_scale * velocity_scale * damping(i, j);
     }
     if (!tangent || !body_frame || symmetric) continue;
+    axis_stiffness_[c] = fr.axis_stiffness;
     // The axis turns with the body: −∂f/∂x_b = (−∂f/∂g) weight_b on the (X, Z) DOFs of b.
     const auto& stencil = zone_.axis_stencil(c);
     for (std::size_t k = 0; k < stencil.size(); ++k)
@@ -164,13 +166,21 @@ void FloorContact::add_damping_times(const VecX& dv, VecX& out) const {
   }
 }
 
+void FloorContact::add_axis_transpose_times(const VecX& w, VecX& out) const {
+  const DofMap& dofs = model_.dofs();
+  for (std::size_t c = 0; c < axis_stiffness_.size(); ++c) {
+    const Vec2 along = -axis_stiffness_[c].transpose() * velocity(w, c);  // (∂f/∂g)ᵀ w_c
+    for (const ContactZone::AxisTerm& term : zone_.axis_stencil(c))
+      for (int j = 0; j < 2; ++j)
+        if (const Index eq = dofs.equation(term.node, 2 * j); eq >= 0) out[eq] += term.weight * along[j];
+  }
+}
+
 void FloorContact::require_differentiable() const {
   require(plane_.normal_pressure == NormalPressure::weight,
           "step sensitivities need normal_pressure = 'weight' (the 'reaction' normal force lags a step)");
-  // Their step matrix would need the friction's axis and normal-force terms (not done).
-  require(!plane_.body_frame() && !unilateral_,
-          "step sensitivities need the isotropic plane on bilateral contact (body-frame friction and "
-          "unilateral contact are not differentiated yet)");
+  // Their step matrix would need the normal force's derivative (not done).
+  require(!unilateral_, "step sensitivities need bilateral contact (unilateral contact is not differentiated yet)");
   require(!plane_.field, "step sensitivities need a plane without a friction field (its coefficients' "
                          "dependence on the place is not differentiated)");
 }

@@ -54,6 +54,10 @@ public:
   /// C of each point at the last add_forces() (its 2×2 block; zone()'s order).
   const std::vector<Mat2>& damping() const { return damping_; }
   void add_damping_times(const VecX& dv, VecX& out) const override;
+  /// out += (∂f_C/∂u)ᵀ w on the free DOFs at the last add_forces() with a consistent
+  /// tangent: body-frame friction's dependence on the place through the turning axis (no
+  /// term for isotropic friction, whose force depends on the velocity alone).
+  void add_axis_transpose_times(const VecX& w, VecX& out) const;
   void require_differentiable() const override;
 
   void start_step(const VecX& friction, Scalar mass_scale, bool iterates) override;
@@ -124,6 +128,7 @@ private:
   std::vector<Scalar> reaction_normal_;  // N_a in "reaction" mode, from the last accepted state
   std::vector<Scalar> last_normal_;      // N_a of the last add_forces()
   std::vector<Mat2> damping_;            // C per contact point at the last add_forces()
+  std::vector<Mat2> axis_stiffness_;     // −∂f/∂g per point there (consistent body-frame tangents only)
   std::vector<Vec2> forces_;             // f_C per contact point at the last add_forces() or replace_friction()
   // Newton's friction iterates (friction_iterate.hpp), while iterating_: the fraction of
   // the correction an evaluation tries, the step matrix's mass scale, and per contact

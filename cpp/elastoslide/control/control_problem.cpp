@@ -66,10 +66,11 @@ ControlEvaluation ControlProblem::evaluate(const VecX& theta, bool gradient,
   sample(0, m0);
   Eigen::MatrixXd g0, g1;
   if (sensitivity) g0 = sensitivity->couple_gradient();
-  // The friction power P = −f_C · v and dP/dθ = −(f_C − Cᵀv) · dv/dθ (C = −∂f_C/∂v per
-  // contact point) for the state terms, at the current state.
+  // The friction power P = −f_C · v and dP/dθ = −(f_C − Cᵀv) · dv/dθ − ((∂f_C/∂u)ᵀ v) · du/dθ
+  // (C = −∂f_C/∂v per contact point; ∂f_C/∂u through the body-frame axis) for the state
+  // terms, at the current state.
   ObjectiveRun run;
-  VecX power_gradient = VecX::Zero(theta.size()), q;
+  VecX power_gradient = VecX::Zero(theta.size()), q, p;
   auto power = [&] {
     const VecX &f = sim.free_friction(), &v = sim.free_velocity();
     if (sensitivity && sim.steps().size() > 0) {
@@ -81,6 +82,9 @@ ControlEvaluation ControlProblem::evaluate(const VecX& theta, bool gradient,
             if (equations[c][i] >= 0 && equations[c][j] >= 0)
               q[equations[c][i]] -= sensitivity->damping()[c](j, i) * v[equations[c][j]];
       power_gradient.noalias() = -(sensitivity->velocity().transpose() * q);
+      p.setZero(v.size());
+      sim.add_friction_position_transpose_times(v, p);
+      power_gradient.noalias() -= sensitivity->displacement().transpose() * p;
     }
     return -f.dot(v);
   };

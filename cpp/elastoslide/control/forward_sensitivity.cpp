@@ -3,7 +3,11 @@
 namespace elastoslide {
 
 ForwardSensitivity::ForwardSensitivity(Simulation& sim, const ControlledLoads& controls, VecX theta)
-    : sim_(sim), controls_(controls), theta_(std::move(theta)), solver_(make_linear_solver(sim.options().linear_solver)) {
+    : sim_(sim), controls_(controls), theta_(std::move(theta)) {
+  // The exact step Jacobian of body-frame friction is not symmetric (the forward run may
+  // have solved with its symmetric part, with any solver): UMFPACK's LU then.
+  solver_ = make_linear_solver(sim.step_jacobian_unsymmetric() ? LinearSolverKind::umfpack
+                                                               : sim.options().linear_solver);
   const IntegratorParameters& p = sim.options().integrator;
   require(p.scheme == TimeScheme::newmark, "gradients need an integrator of the alpha family "
                                            "('bossak', 'hht' or 'trapezoidal')");

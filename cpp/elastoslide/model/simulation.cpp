@@ -352,4 +352,14 @@ void Simulation::step_jacobian(SparseMatrix& jacobian, std::vector<Mat2>& dampin
   else damping.clear();
 }
 
+const char* Simulation::step_jacobian_unsymmetric() const {
+  for (const auto& c : contacts_)
+    if (const char* why = c->unsymmetric_tangent()) return why;
+  return nullptr;
+}
+
+void Simulation::add_friction_position_transpose_times(const VecX& w, VecX& out) const {
+  if (floor_) floor_->add_axis_transpose_times(w, out);
+}
+
 }  // namespace elastoslide

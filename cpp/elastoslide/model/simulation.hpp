@@ -230,6 +230,11 @@ public:
   /// in timings() as a tangent evaluation. InputError for the midpoint and incremental
   /// schemes and for the lagging "reaction" normal force.
   void step_jacobian(SparseMatrix& jacobian, std::vector<Mat2>& damping);
+  /// Why step_jacobian()'s matrix is not symmetric (body-frame friction), null if it is.
+  const char* step_jacobian_unsymmetric() const;
+  /// out += (∂f_C/∂u)ᵀ w on the free DOFs at the last step_jacobian(): friction's dependence
+  /// on the place, through the body-frame axis (none for isotropic friction).
+  void add_friction_position_transpose_times(const VecX& w, VecX& out) const;
   /// Free equations of each contact point's (X, Z) components (−1: held), contact()'s order.
   const std::vector<std::array<Index, 2>>& contact_equations() const;
   /// The consistent mass on the free DOFs (the pattern of model().assembler()).

@@ -19,6 +19,10 @@ SolverError umfpack_failure(const char* call, int status) {
 UmfpackSolver::UmfpackSolver() : control_(UMFPACK_CONTROL), info_(UMFPACK_INFO) {
   umfpack_di_defaults(control_.data());
   control_[UMFPACK_PRL] = 0;  // the core never prints
+  // No iterative refinement: Newton corrects its own iterates and the sensitivities'
+  // solves are backward stable without it (their gradients hold central differences to
+  // 1e-8); its default two steps took 2.5x the solves' time (bench `control`, snake floor).
+  control_[UMFPACK_IRSTEP] = 0;
 }
 
 UmfpackSolver::~UmfpackSolver() {
