@@ -183,6 +183,8 @@ void ObstacleContact::lag_accepted() {
 }
 
 bool ObstacleContact::update_lagged() {
+  // Only friction takes N̄ and n̄: without it a solve has nothing lagged to redo.
+  if (!spec_.body_frame && spec_.mu == 0) return false;
   // Stay: N̄ within 1e-3 of the larger of the mean weight share and the largest normal
   // force, n̄ within 1e-3 rad where the point presses.
   const Scalar largest = *std::max_element(evaluated_normal_.begin(), evaluated_normal_.end());
