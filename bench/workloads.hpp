@@ -31,6 +31,12 @@ struct Workload {
   std::vector<std::pair<std::string, double>> parameters;  // reported (W3, W4, W7: the preset's values)
   RoughPlane floor{1.0, 1e-4, NormalPressure::weight};     // the paper's plane, but W7's
   std::vector<ObstacleSpec> obstacles;                      // W10's pegs
+  // A workload whose CoM history hangs on round-off (W10: a billiard of impacts on the pegs
+  // on a near-frictionless floor) is held to its mean CoM speed along Z from this time on
+  // (after the ramp-in) instead; `perturbed_obstacles` (its pegs moved by 1e-9 of their X)
+  // measures how far round-off alone moves the history. Negative: the history criterion.
+  double mean_speed_from = -1;
+  std::vector<ObstacleSpec> perturbed_obstacles;
 };
 
 inline Program sine(double amplitude, double period) { return std::make_shared<Sine>(amplitude, period, 0.0); }
@@ -69,13 +75,14 @@ inline DynamicLoads snake_waves(const HexMesh& mesh, bool lift) {
 }
 
 /// The peg array preset's gates (examples/peg_array.toml): a peg of radius 3 mm on each side
-/// of the straight body, 0.75 mm clear of it, at Z = 0.0125 + 0.025 k, k = 0..9.
-inline std::vector<ObstacleSpec> peg_gates() {
+/// of the straight body, 0.75 mm clear of it, at Z = 0.0125 + 0.025 k, k = 0..9; their X
+/// times x_scale.
+inline std::vector<ObstacleSpec> peg_gates(double x_scale = 1) {
   std::vector<ObstacleSpec> pegs;
   for (int k = 0; k < 10; ++k)
     for (const double side : {1.0, -1.0}) {
       ObstacleSpec peg;  // the defaults: frictionless, the whole body surface
-      peg.obstacle = std::make_shared<Peg>(side * 0.00625, 0.0125 + 0.025 * k, 0.003);
+      peg.obstacle = std::make_shared<Peg>(side * 0.00625 * x_scale, 0.0125 + 0.025 * k, 0.003);
       pegs.push_back(peg);
     }
   return pegs;
@@ -159,7 +166,9 @@ inline Workload make(const std::string& name, bool quick) {
     w.loads = muscle_wave(mesh, 4e-3, -0.05);
     w.floor = RoughPlane(0.05, 1e-4, NormalPressure::weight);
     w.obstacles = peg_gates();
-    w.t_end = 1.0;
+    w.perturbed_obstacles = peg_gates(1 + 1e-9);
+    w.mean_speed_from = 0.25;
+    w.t_end = 1.5;
     w.parameters = {{"young", 1.7e6},      {"amplitude", 4e-3},    {"period", 0.5},      {"wavelength", -0.05},
                     {"mu", 0.05},          {"pegs", 20},           {"peg_radius", 0.003}, {"peg_x", 0.00625},
                     {"first_gate", 0.0125}, {"gate_spacing", 0.025}, {"t_end_preset", 1.5}};

@@ -36,14 +36,16 @@ struct WorkloadRun {
 /// A workload run longer than this is stopped and reported as not completed, should a run
 /// crawl without stalling (stall_watch.hpp stops the tipping floor W9, which held the bench
 /// for hours before) [s].
-constexpr double workload_wall_budget = 300;
+constexpr double workload_wall_budget = 600;
 
-/// Runs `w` with `options`, sampling the CoM and the rotation every sample_interval.
-WorkloadRun run_workload(const workloads::Workload& w, const SimulationOptions& options) {
+/// Runs `w` among `obstacles` with `options`, sampling the CoM and the rotation every
+/// sample_interval.
+WorkloadRun run_workload(const workloads::Workload& w, const SimulationOptions& options,
+                         const std::vector<ObstacleSpec>& obstacles) {
   WorkloadRun out;
   reset_peak_rss();
   Simulation sim(w.mesh, w.material, ElementTechnology::stabilized,
-                 FloorSpec{w.floor}, w.loads, options, w.obstacles);
+                 FloorSpec{w.floor}, w.loads, options, obstacles);
   const auto start = Clock::now();
   sim.set_step_callback([&] {
     if (seconds_since(start) > workload_wall_budget)
@@ -91,6 +93,17 @@ double relative_history_difference(const std::vector<T>& run, const std::vector<
     difference = std::max(difference, norm(run[k] - reference[k]));
   return largest > floor ? difference / largest : std::numeric_limits<double>::quiet_NaN();
 }
+
+/// The least-squares slope of the sampled CoM's Z over the samples at t >= from [m/s].
+double mean_speed(const std::vector<Vec3>& com, double from) {
+  double n = 0, st = 0, sz = 0, stt = 0, stz = 0;
+  for (std::size_t k = 0; k < com.size(); ++k) {
+    const double t = k * sample_interval;
+    if (t < from - 1e-9) continue;
+    n += 1, st += t, sz += com[k][2], stt += t * t, stz += t * com[k][2];
+  }
+  return n > 1 ? (n * stz - st * sz) / (n * stt - st * st) : std::numeric_limits<double>::quiet_NaN();
+}
 }  // namespace
 
 void workloads_section(Json& json, bool quick, int threads, const std::vector<std::string>& names, double t_end) {
@@ -105,7 +118,11 @@ void workloads_section(Json& json, bool quick, int threads, const std::vector<st
   json.field("criterion", "com_error: largest CoM distance from the reference's over the run (sampled every 0.01 s) "
                           "relative to the reference's largest CoM excursion; rotation_error: the same for the "
                           "body's rotation about Y (Kabsch fit of the nodes in the plane). Each must be <= 0.01 "
-                          "where it applies (null where the reference's excursion is below 1e-6 of the body length, resp. 1e-3 rad).");
+                          "where it applies (null where the reference's excursion is below 1e-6 of the body length, resp. 1e-3 rad). "
+                          "A workload whose history hangs on round-off (mean_speed_from given: W10, whose history "
+                          "moves by round_off_com_error when its pegs move by 1e-9 of their X) is held instead to "
+                          "mean_speed_error: its least-squares CoM speed along Z from mean_speed_from on, relative "
+                          "to the reference's (round_off_mean_speed_error: the perturbed run's from the run's).");
   json.begin_array("cases");
   for (const std::string& name : names) {
     workloads::Workload w = workloads::make(name, quick);
@@ -114,10 +131,11 @@ void workloads_section(Json& json, bool quick, int threads, const std::vector<st
     SimulationOptions tight = defaults;
     tight.steps.tolerance = defaults.steps.tolerance / 100;
     tight.newton.residual_tolerance = 1e-12;
-    const WorkloadRun run = run_workload(w, defaults);
+    const WorkloadRun run = run_workload(w, defaults, w.obstacles);
     WorkloadRun reference;  // not run when the defaults did not complete: nothing to compare
-    if (run.failure.empty()) reference = run_workload(w, tight);
+    if (run.failure.empty()) reference = run_workload(w, tight, w.obstacles);
     else reference.failure = "not run: the run with the defaults did not complete";
+    const bool by_mean_speed = w.mean_speed_from >= 0;
     std::cerr << "[bench] " << name << ": " << run.wall_seconds << " s, " << run.steps << " steps (reference "
               << reference.wall_seconds << " s)\n";
     const double com_error = relative_history_difference(
@@ -140,7 +158,22 @@ void workloads_section(Json& json, bool quick, int threads, const std::vector<st
                (run.wall_seconds - run.initialize_seconds) / std::max<std::size_t>(run.steps, 1));
     json.field("com_error", com_error).field("rotation_error", rotation_error);
     json.field("peak_rss_mib", run.peak_rss_mib);
-    json.field("within_1_percent", !(com_error > 0.01) && !(rotation_error > 0.01) && run.failure.empty());
+    bool within = !(com_error > 0.01) && !(rotation_error > 0.01);
+    if (by_mean_speed && run.failure.empty()) {
+      const WorkloadRun perturbed = run_workload(w, defaults, w.perturbed_obstacles);
+      const double speed = mean_speed(run.com, w.mean_speed_from);
+      const double reference_speed = mean_speed(reference.com, w.mean_speed_from);
+      const double speed_error = std::abs(speed - reference_speed) / std::abs(reference_speed);
+      json.field("mean_speed_from", w.mean_speed_from).field("mean_speed", speed);
+      json.field("reference_mean_speed", reference_speed).field("mean_speed_error", speed_error);
+      json.field("round_off_mean_speed_error",
+                 std::abs(mean_speed(perturbed.com, w.mean_speed_from) - speed) / std::abs(reference_speed));
+      json.field("round_off_com_error", relative_history_difference(
+                                            perturbed.com, run.com, [](const Vec3& d) { return d.norm(); },
+                                            1e-6 * workloads::length));
+      within = speed_error <= 0.01;  // NaN (no reference speed) fails
+    }
+    json.field("within_1_percent", within && run.failure.empty());
     json.field("reference_wall_seconds", reference.wall_seconds).field("reference_steps", reference.steps);
     json.field("reference_completed", reference.failure.empty());
     json.end_object();

@@ -147,28 +147,41 @@ def workloads(r: dict) -> str:
              percent(c.get("rotation_error")), n(c.get("within_1_percent"))] for c in w["cases"]]
     out = table(["workload", "mesh", "simulated [s]", "wall [s]", "steps (rejected)", "Newton iterations",
                  "factorizations", "CoM error", "rotation error", "within 1 %"], rows)
+    for c in w["cases"]:  # a workload held to its mean speed (W10)
+        if c.get("mean_speed_error") is not None:
+            out += (f"\n\n{c['name']} is held to its mean CoM speed along Z from t = {n(c['mean_speed_from'])} s: "
+                    f"{n(c['mean_speed'])} m/s against the reference's {n(c['reference_mean_speed'])} m/s "
+                    f"({percent(c['mean_speed_error'])}); with its pegs moved by 1e-9 of their X its CoM "
+                    f"history moves by {percent(c['round_off_com_error'])} of its excursion and its mean "
+                    f"speed by {percent(c['round_off_mean_speed_error'])}.")
     failed = [f"{c['name']}: {c['failure']}" for c in w["cases"] if c.get("failure")]
     if failed:
         out += "\n\nNot completed: " + "; ".join(failed) + "."
     m = w.get("machine")  # a workloads run of its own (`--only workloads`): its machine and load
     if m:
-        out += (f"\n\nMeasured {m['date']} on {m['cpu']} ({m['nproc']} cores) with "
-                f"{m['other_processes_cores']:.2f} cores busy with other processes.")
+        out += f"\n\nMeasured {measured_on(m)}."
     for c in w["cases"]:  # a case added by a run of its own (`--workloads NAME`)
         if "machine" in c:
-            m = c["machine"]
-            out += (f" {c['name']} was measured {m['date']} on {m['cpu']} ({m['nproc']} cores) with "
-                    f"{m['other_processes_cores']:.2f} cores busy with other processes.")
+            out += f" {c['name']} was measured {measured_on(c['machine'])}."
     return out
+
+
+def measured_on(m: dict) -> str:
+    """When, where and under which load a section of its own was measured."""
+    return (f"{m['date']} on {m['cpu']} ({m['nproc']} cores) with {m['other_processes_cores']:.2f} cores busy "
+            "with other processes")
 
 
 def control(r: dict) -> str:
     c = r.get("control")
     if not c:
         return missing("control")
-    rows = [[n(c["parameters"]), n(c["steps"]), n(c["forward_seconds"]), n(c["gradient_seconds"]),
-             n(c["gradient_over_forward"])]]
-    return table(["parameters", "steps", "forward run [s]", "value and gradient [s]", "ratio"], rows)
+    rows = [[k["floor"], n(k["parameters"]), n(k["steps"]), n(k["forward_seconds"]), n(k["gradient_seconds"]),
+             n(k["gradient_over_forward"])] for k in c["cases"]]
+    out = table(["floor", "parameters", "steps", "forward run [s]", "value and gradient [s]", "ratio"], rows)
+    if c.get("machine"):  # a control run of its own (`--only control`)
+        out += f"\n\nMeasured {measured_on(c['machine'])}."
+    return out
 
 
 # table -> the report's section it reads

@@ -206,10 +206,12 @@ def trapezoid(t, w, start, amplitude):
 
 
 def test_control(report):
-    c = report["control"]
-    assert c["parameters"] == 16 and c["t_end"] == 0.05
-    for key in ("steps", "forward_seconds", "gradient_seconds", "gradient_over_forward", "gradient_norm"):
-        assert positive(c[key]), (key, c[key])
+    cases = report["control"]["cases"]
+    assert [c["floor"].split(":")[0] for c in cases] == ["paper", "snake"]
+    for c in cases:
+        assert c["parameters"] == 16 and c["t_end"] == 0.05
+        for key in ("steps", "forward_seconds", "gradient_seconds", "gradient_over_forward", "gradient_norm"):
+            assert positive(c[key]), (key, c[key])
 
 
 @pytest.mark.slow
@@ -221,12 +223,14 @@ def test_the_workloads_hold_one_percent_of_their_references():
     # points stopping together, first order in the step; its rotation, the motion the
     # program makes, holds 1 %) at 2 %, and the sidewinding W8's rotation (3.9 %, the same
     # with the friction's normal forces converged to 1e-4: the step control's error; its CoM
-    # holds 1 %) at 5 %. W6 (160x8x8) and W9 (the tipping floor, which does not complete in
-    # useful time) are left to the bench.
+    # holds 1 %) at 5 %. The peg array W10, whose history hangs on round-off, is held to its
+    # mean speed over the preset's 1.5 s (over 0.25-0.6 s alone the history's jitter moves it
+    # by 1.3 %, over 0.25-1 s by 0.5 %: the spread of runs with the pegs moved at round-off). W6 (160x8x8) and W9 (the tipping floor, which does not complete in useful time)
+    # are left to the bench.
     if not BENCH.is_file():
         pytest.skip(f"{BENCH} is not built (run `make install` first)")
-    done = subprocess.run([str(BENCH), "--only", "workloads", "--workloads", "W1,W2,W3,W4,W5,W7,W8"],
-                          capture_output=True, text=True, timeout=1800)
+    done = subprocess.run([str(BENCH), "--only", "workloads", "--workloads", "W1,W2,W3,W4,W5,W7,W8,W10"],
+                          capture_output=True, text=True, timeout=2400)
     assert done.returncode == 0, done.stderr
     cases = {c["name"]: c for c in json.loads(done.stdout)["workloads"]["cases"]}
     for name, c in cases.items():
@@ -235,5 +239,7 @@ def test_the_workloads_hold_one_percent_of_their_references():
             assert c["rotation_error"] <= 0.01 and c["com_error"] <= 0.02, c
         elif name == "W8":
             assert c["com_error"] <= 0.01 and c["rotation_error"] <= 0.05, c
+        elif name == "W10":
+            assert c["mean_speed_error"] <= 0.01 and c["within_1_percent"], c
         else:
             assert c["within_1_percent"], c
