@@ -74,7 +74,11 @@ void define_control(py::module_& m) {
              std::vector<ObjectiveTerm> terms;
              for (const auto& [kind, weight, v, window] : objective)
                terms.push_back({parse_objective_kind(kind), weight, Vec2(v[0], v[2]), window});
-             return std::make_unique<ControlProblem>(mesh, to_material(material), parse_element_technology(element),
+             // The material is read from its Python object, so with the GIL; the
+             // construction (the start's equilibrium) without it.
+             const Material m = to_material(material);
+             py::gil_scoped_release release;
+             return std::make_unique<ControlProblem>(mesh, m, parse_element_technology(element),
                                                      make_floor(plane, "bottom"), std::move(loads),
                                                      ControlledLoads(std::move(cc), std::move(wc)),
                                                      Objective(std::move(terms)), t_end, options.options,
@@ -83,8 +87,7 @@ void define_control(py::module_& m) {
            py::kw_only(), py::arg("mesh"), py::arg("material"), py::arg("element"), py::arg("floor"),
            py::arg("couples"), py::arg("couple_programs"), py::arg("nodal_loads"), py::arg("nodal_programs"),
            py::arg("active_moments"), py::arg("gravity"), py::arg("clamped"), py::arg("couple_controls"), py::arg("wave_controls"), py::arg("objective"), py::arg("t_end"),
-           py::arg("options"), py::arg("obstacles") = std::vector<ObstacleSpec>{},
-           py::call_guard<py::gil_scoped_release>())
+           py::arg("options"), py::arg("obstacles") = std::vector<ObstacleSpec>{})
       .def_property_readonly("size", &ControlProblem::size)
       .def_property_readonly("initial_displacement", &ControlProblem::initial_displacement,
                              "The start's displacement (N, 3): the equilibrium under the weight, controlled loads zero.")

@@ -132,7 +132,7 @@ namespace {
 // A coarse beam (10×1×1), hat-function torques on [0, T] (4 parameters), 20 ms: cheap
 // enough for the sanitizer run (`make sanitize` leaves out the ControlGradient cases
 // above, 20 runs of 40×2×2 each).
-ControlProblem small_problem(Objective objective) {
+ControlProblem small_problem(Objective objective, RoughPlane floor = RoughPlane(1.0, 1e-4, NormalPressure::weight)) {
   const Scalar t_end = 0.02;
   const HexMesh mesh = make_beam_mesh(0.1, 0.005, 0.005, 10, 1, 1);
   DynamicLoads loads;
@@ -141,8 +141,8 @@ ControlProblem small_problem(Objective objective) {
   loads.gravity = g;
   const Basis hats = std::make_shared<PiecewiseLinearBasis>(std::vector<Scalar>{0, t_end});
   return ControlProblem(mesh, StVenantKirchhoff(ElasticConstants(1.7e8, 0.48, 1.7e3)), ElementTechnology::stabilized,
-                        FloorSpec{RoughPlane(1.0, 1e-4, NormalPressure::weight)}, loads,
-                        ControlledLoads({{0, hats}, {1, hats}}, {}), std::move(objective), t_end, tight(bossak(), 0));
+                        FloorSpec{std::move(floor)}, loads, ControlledLoads({{0, hats}, {1, hats}}, {}),
+                        std::move(objective), t_end, tight(bossak(), 0));
 }
 
 Objective every_term() {
@@ -268,6 +268,13 @@ TEST(ControlGradient, SplineEndTorquesOnBodyFrameFrictionPerAxisForm) {
   validation::below("control_gradient.body_frame_per_axis",
                     gradient_error(problem, torques(), VecX::Constant(10, 1e-3), 1e-6, "body-frame 'per_axis'"),
                     1e-5);
+}
+
+TEST(ControlSensitivity, SmallProblemOnBodyFrameFrictionMatchesCentralDifferences) {
+  // The body-frame terms (LU of the non-symmetric step matrix, the axis's turn in the
+  // Jacobian and in the dissipation's gradient) on the sanitizers' small problem.
+  const ControlProblem problem = small_problem(every_term(), snake_floor(AnisotropicForm::direction));
+  EXPECT_LT(gradient_error(problem, small_theta(), VecX::Constant(4, 1e-3), 1e-5, "small problem, body-frame"), 1e-5);
 }
 
 TEST(ControlProblem, BadInputNamesTheProblem) {

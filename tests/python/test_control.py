@@ -63,6 +63,41 @@ def test_gradient_matches_central_differences(problem):
     assert np.linalg.norm(gradient - fd) < 1e-5 * np.linalg.norm(fd)
 
 
+def test_a_muscle_wave_on_a_soft_body_on_the_snake_floor(record_validation):
+    # A Neo-Hookean body (its material read from Python: constructing this problem crashed while
+    # the core's constructor ran without the GIL) with the wave's amplitude, period and
+    # wavelength as controls on body-frame friction 1 : 1.5 : 2; J = −(mean speed along −Z over
+    # the last 20 ms: the start's transient). Central differences of δ = 1e-6 of each parameter
+    # on the gradient's step sequence.
+    spec = copy.deepcopy(SPEC)
+    spec["material"].update(model="neo_hookean", young=1.7e6)
+    spec["floor"] = {"forward": 1.0, "backward": 1.5, "lateral": 2.0}
+    spec["run"] = {"t_end": 0.05}
+    spec["control"] = {
+        "waves": [{"amplitude": {"initial": 2e-3, "bounds": [0.0, 4e-3]},
+                   "period": {"initial": 0.1, "bounds": [0.05, 0.5]},
+                   "wavelength": {"initial": 0.1, "bounds": [0.05, 0.2]},
+                   "phase": {"initial": 0.0, "bounds": [0.0, 0.0]}}],
+        "objective": [{"term": "mean_speed", "weight": -1.0, "direction": [0.0, -1.0], "window": 0.02}],
+    }
+    wave = Problem(spec, "wave on the snake floor")
+    theta = wave.initial
+    steps = wave.fix_steps(theta)
+    try:
+        value, gradient = wave.value_and_gradient(theta)
+        free = [0, 1, 2]  # the phase is held (equal bounds)
+        fd = np.empty(len(free))
+        for k, j in enumerate(free):
+            e = np.zeros_like(theta)
+            e[j] = 1e-6 * theta[j]
+            fd[k] = (wave.value(theta + e) - wave.value(theta - e)) / (2 * e[j])
+    finally:
+        wave.step_times = None
+    assert len(steps) > 10 and abs(value) > 1e-3  # the body moves (mm/s within the first 50 ms)
+    record_validation("control_gradient.python_wave_snake_floor",
+                      np.linalg.norm(gradient[free] - fd) / np.linalg.norm(fd), tolerance=1e-5, relation="below")
+
+
 def test_pickles_as_its_specification(problem):
     copy_ = pickle.loads(pickle.dumps(problem))
     assert copy_.names == problem.names
