@@ -247,27 +247,26 @@ Objective four_terms_and_dissipation() {
   return Objective(terms);
 }
 
+// The step Jacobian holds the friction's turn with the body's axis, ∂f/∂u, and its
+// non-symmetric ∂f/∂v (solved by LU); the dissipation's gradient the axis term too.
+Scalar body_frame_gradient_error(AnisotropicForm form, Scalar delta, const char* name) {
+  const ControlProblem problem = end_torques(bossak(), 0, 0.1, four_terms_and_dissipation(), snake_floor(form));
+  return gradient_error(problem, torques(), VecX::Constant(10, 1e-3), delta, name);
+}
+
 }  // namespace
 
 TEST(ControlGradient, SplineEndTorquesOnBodyFrameFrictionDirectionForm) {
-  // The step Jacobian holds the friction's turn with the body's axis, ∂f/∂u, and its
-  // non-symmetric ∂f/∂v (solved by LU); the dissipation's gradient the axis term too.
-  const ControlProblem problem =
-      end_torques(bossak(), 0, 0.1, four_terms_and_dissipation(), snake_floor(AnisotropicForm::direction));
   validation::below("control_gradient.body_frame_direction",
-                    gradient_error(problem, torques(), VecX::Constant(10, 1e-3), 1e-5, "body-frame 'direction'"),
-                    1e-5);
+                    body_frame_gradient_error(AnisotropicForm::direction, 1e-5, "body-frame 'direction'"), 1e-5);
 }
 
 TEST(ControlGradient, SplineEndTorquesOnBodyFrameFrictionPerAxisForm) {
   // The per-axis law has a kink in each component's derivative at |v_i| = ε, so more points
-  // cross one under a perturbation: the quotients' O(δ) error is 5.4e-4 at δ = 1e-4 and
-  // 1.3e-4 at 1e-5, 2.2e-8 at δ = 1e-6 (the gradient's own error is below that).
-  const ControlProblem problem =
-      end_torques(bossak(), 0, 0.1, four_terms_and_dissipation(), snake_floor(AnisotropicForm::per_axis));
+  // cross one under a perturbation: the quotients' O(δ) error (measured with a tenth of the
+  // dissipation's weight) is 5.4e-4 at δ = 1e-4 and 1.3e-4 at 1e-5, 2.2e-8 at δ = 1e-6.
   validation::below("control_gradient.body_frame_per_axis",
-                    gradient_error(problem, torques(), VecX::Constant(10, 1e-3), 1e-6, "body-frame 'per_axis'"),
-                    1e-5);
+                    body_frame_gradient_error(AnisotropicForm::per_axis, 1e-6, "body-frame 'per_axis'"), 1e-5);
 }
 
 TEST(ControlSensitivity, SmallProblemOnBodyFrameFrictionMatchesCentralDifferences) {
