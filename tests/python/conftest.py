@@ -69,7 +69,7 @@ def write_problem():
         lines.append("[control]")
         control = spec["control"]
         lines += [f"{k} = {_toml_value(v)}" for k, v in control.items() if not isinstance(v, list)]
-        for key in ("torques", "objective", "constraints"):
+        for key in ("torques", "waves", "objective", "constraints"):
             for entry in control.get(key, []):
                 lines.append(f"[[control.{key}]]")
                 lines += [f"{k} = {_toml_value(v)}" for k, v in entry.items()]

@@ -203,6 +203,23 @@ def test_cli_optimize_writes_history_summary_and_figures(tmp_path, write_problem
     assert json.loads((out / "summary.json").read_text())["computed"] == 0
 
 
+def test_cli_optimize_a_wave_alone(tmp_path, write_problem):
+    # A gait problem has no controlled torque: the best run's figures go without programs.png
+    # (it failed there: "programs is empty").
+    from elastoslide.cli import main
+
+    spec = copy.deepcopy(SPEC)
+    spec["control"] = {
+        "waves": [{"amplitude": {"initial": 2e-3, "bounds": [0.0, 4e-3]}, "period": {"initial": 0.1, "bounds": [0.05, 0.5]},
+                   "wavelength": {"initial": 0.1, "bounds": [0.05, 0.2]}, "phase": {"initial": 0.0, "bounds": [0.0, 0.0]}}],
+        "objective": [{"term": "com_displacement", "weight": -1.0, "direction": [0.0, -1.0]}],
+    }
+    problem = write_problem(tmp_path / "gait.toml", spec)
+    out = tmp_path / "out"
+    assert main(["optimize", str(problem), "--out", str(out), "--max-evaluations", "2", "--quiet"]) == 0
+    assert (out / "best" / "trajectory.png").is_file() and not (out / "best" / "programs.png").exists()
+
+
 def test_cli_optimize_names_the_bad_key(tmp_path, capsys, write_problem):
     from elastoslide.cli import main
 

@@ -67,7 +67,7 @@ def optimize_case(problem_path, out, method: str | None = None, max_evaluations:
 
     (out / "best").mkdir(exist_ok=True)
     best = problem.run(result.theta, out=out / "best" / "results.h5")
-    save_figures(best, out / "best", programs=problem.programs(result.theta))
+    save_figures(best, out / "best", programs=problem.programs(result.theta) or None)  # none: waves alone
     moved = best.com[-1] - best.com[0]
     summary["best"]["com_displacement_m"] = {"x": float(moved[0]), "z": float(moved[2])}
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
