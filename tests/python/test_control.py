@@ -220,6 +220,25 @@ def test_cli_optimize_a_wave_alone(tmp_path, write_problem):
     assert (out / "best" / "trajectory.png").is_file() and not (out / "best" / "programs.png").exists()
 
 
+def test_the_slithering_gait_preset_is_the_snake_preset_mirrored():
+    # examples/gait_slithering.toml: snake_anisotropic.toml's body, material and floor, its wave
+    # (A = 2e-3 N m at the amplitude's upper bound, T = 0.5 s, |λ| = 0.1 m inside the bounds)
+    # with the wave's direction and the objective's mirrored.
+    from elastoslide.cli import PRESETS
+    from elastoslide.config import load_config
+
+    gait, snake = Problem.from_toml(PRESETS / "gait_slithering.toml"), load_config(PRESETS / "snake_anisotropic.toml")
+    for table in ("body", "material", "floor"):
+        assert gait.config.source[table] == snake.source[table], table
+    assert gait.names == [f"muscle wave.{p}" for p in ("amplitude", "period", "wavelength", "phase")]
+    wave = snake.source["loads"][0]["moment"]
+    lower, upper = dict(zip(gait.names, gait.lower)), dict(zip(gait.names, gait.upper))
+    assert upper["muscle wave.amplitude"] == wave["amplitude"]
+    assert lower["muscle wave.period"] <= wave["period"] <= upper["muscle wave.period"]
+    assert lower["muscle wave.wavelength"] <= -wave["wavelength"] <= upper["muscle wave.wavelength"]
+    assert [term[0] for term in gait.objective] == ["mean_speed"] and gait.options["max_evaluations"] == 60
+
+
 def test_cli_optimize_names_the_bad_key(tmp_path, capsys, write_problem):
     from elastoslide.cli import main
 
