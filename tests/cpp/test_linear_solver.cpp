@@ -12,6 +12,7 @@
 
 #include "elastoslide/error.hpp"
 #include "elastoslide/solver/band_cholesky_solver.hpp"
+#include "elastoslide/solver/band_lu_solver.hpp"
 #include "elastoslide/solver/cholmod_solver.hpp"
 #include "elastoslide/solver/linear_solver.hpp"
 #include "elastoslide/solver/sparse_matrix.hpp"
@@ -418,6 +419,61 @@ TEST(LinearSolver, AutomaticTakesTheBandOnlyWhereItIsCheap) {
   EXPECT_STREQ(on_band.name(), "band");
   on_band.solve(b, x);
   EXPECT_LT(relative_residual(band, x, b), 1e-13);
+}
+
+TEST(LinearSolver, BandLuSolvesAnUnsymmetricBandWithPivoting) {
+  // A non-symmetric band (half-bandwidth 12) whose diagonal is small in some columns, so
+  // partial pivoting swaps rows: the solution against the residual, one right-hand side and
+  // several at once, and UMFPACK's.
+  SparseMatrix a = band_matrix(600, 12);
+  for (Index j = 0; j < a.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(a, j); it; ++it)
+      if (it.row() != it.col()) it.valueRef() *= 1.0 + 0.5 * std::sin(it.row() + 2.0 * it.col());
+      else if (j % 50 == 7) it.valueRef() = 1e-3;
+  ASSERT_GT((SparseMatrix(a.transpose()) - a).norm(), 1.0);
+  es::BandLuSolver band;
+  band.factorize(a);
+  EXPECT_EQ(band.lower_bandwidth(), 12);
+  EXPECT_EQ(band.upper_bandwidth(), 12);
+  const VecX b = test_rhs(600);
+  VecX x;
+  band.solve(b, x);
+  EXPECT_LT(relative_residual(a, x, b), 1e-13);
+  Eigen::MatrixXd columns(600, 3);
+  columns << b, 2 * b, b.reverse();
+  band.solve_columns(columns);
+  EXPECT_LT((columns.col(0) - x).norm(), 1e-14 * x.norm());
+  EXPECT_LT((columns.col(1) - 2 * x).norm(), 1e-14 * x.norm());
+  EXPECT_LT(relative_residual(a, columns.col(2), b.reverse()), 1e-13);
+  es::UmfpackSolver lu;
+  lu.factorize(a);
+  VecX y;
+  lu.solve(b, y);
+  EXPECT_LT((x - y).norm(), 1e-12 * y.norm());
+  // The default solve_columns (column by column) agrees.
+  Eigen::MatrixXd by_umfpack(600, 1);
+  by_umfpack.col(0) = b;
+  lu.solve_columns(by_umfpack);
+  EXPECT_LT((by_umfpack.col(0) - y).norm(), 1e-15 * y.norm());
+}
+
+TEST(LinearSolver, UnsymmetricSolverIsTheBandsWhereTheCholeskyIsTheBands) {
+  EXPECT_STREQ(es::make_unsymmetric_solver(band_matrix(600, 12))->name(), "band_lu");
+  EXPECT_STREQ(es::make_unsymmetric_solver(grid_operator(grid, 0.1))->name(), "umfpack");
+}
+
+TEST(LinearSolver, BandLuNamesASingularMatrix) {
+  SparseMatrix a = band_matrix(100, 3);
+  zero_row_and_column(a, 40);
+  es::BandLuSolver band;
+  try {
+    band.factorize(a);
+    FAIL() << "no SolverError";
+  } catch (const es::SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("singular"), std::string::npos) << e.what();
+  }
+  VecX x;
+  EXPECT_THROW(band.solve(test_rhs(100), x), es::SolverError);  // nothing factorized
 }
 
 TEST(LinearSolver, SolveInPlace) {

@@ -5,9 +5,9 @@ namespace elastoslide {
 ForwardSensitivity::ForwardSensitivity(Simulation& sim, const ControlledLoads& controls, VecX theta)
     : sim_(sim), controls_(controls), theta_(std::move(theta)) {
   // The exact step Jacobian of body-frame friction is not symmetric (the forward run may
-  // have solved with its symmetric part, with any solver): UMFPACK's LU then.
-  solver_ = make_linear_solver(sim.step_jacobian_unsymmetric() ? LinearSolverKind::umfpack
-                                                               : sim.options().linear_solver);
+  // have solved with its symmetric part, with any solver): an LU then.
+  solver_ = sim.step_jacobian_unsymmetric() ? make_unsymmetric_solver(sim.model().assembler().pattern())
+                                            : make_linear_solver(sim.options().linear_solver);
   const IntegratorParameters& p = sim.options().integrator;
   require(p.scheme == TimeScheme::newmark, "gradients need an integrator of the alpha family "
                                            "('bossak', 'hht' or 'trapezoidal')");
@@ -61,12 +61,8 @@ void ForwardSensitivity::start() {
   // M a₀ = −G₀ with u₀, v₀ independent of θ: M S_a = −∂G/∂θ, and S_G = ∂G/∂θ.
   const auto mass_solver = make_linear_solver(LinearSolverKind::cholmod);
   mass_solver->factorize(sim_.mass());
-  sa_.resize(n, np);
-  for (Index j = 0; j < np; ++j) {
-    column_ = -g_theta_.col(j);
-    mass_solver->solve(column_, solution_);
-    sa_.col(j) = solution_;
-  }
+  sa_ = -g_theta_;
+  mass_solver->solve_columns(sa_);
   sg_ = g_theta_;
 }
 
@@ -95,12 +91,8 @@ void ForwardSensitivity::step() {
   inertia_.noalias() = (1 - p.alpha_m) * sa0_ + p.alpha_m * sa_;
   mass_inertia_.noalias() = mass * inertia_;
   rhs_ += mass_inertia_;
-  const Index np = controls_.size();
-  for (Index j = 0; j < np; ++j) {
-    column_ = -rhs_.col(j);
-    solver_->solve(column_, solution_);
-    su_.col(j) = solution_;
-  }
+  su_ = -rhs_;
+  solver_->solve_columns(su_);
   // The new S_G from the step equation itself (no separate K and C needed); only HHT's
   // α_f > 0 uses it.
   if (p.alpha_f != 0) {

@@ -61,7 +61,6 @@ private:
   std::vector<Eigen::MatrixXd> active_gradient_;
   LoadState unit_;  // loads of one parameter's ∂M/∂θ
   NodeArray u_full_, f_ext_, f_active_;
-  VecX column_, solution_;
 };
 
 }  // namespace elastoslide

@@ -4,6 +4,7 @@
 
 #include "elastoslide/error.hpp"
 #include "elastoslide/solver/band_cholesky_solver.hpp"
+#include "elastoslide/solver/band_lu_solver.hpp"
 #include "elastoslide/solver/cholmod_solver.hpp"
 #include "elastoslide/solver/umfpack_solver.hpp"
 
@@ -27,6 +28,24 @@ std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind) {
   }
   throw InputError("make_linear_solver: unknown LinearSolverKind " +
                    std::to_string(static_cast<int>(kind)));
+}
+
+void LinearSolver::solve_columns(Eigen::MatrixXd& b) {
+  VecX column, solution;
+  for (Index j = 0; j < b.cols(); ++j) {
+    column = b.col(j);
+    solve(column, solution);
+    b.col(j) = solution;
+  }
+}
+
+std::unique_ptr<LinearSolver> make_unsymmetric_solver(const SparseMatrix& pattern) {
+  // The band's LU costs about twice its Cholesky, as UMFPACK costs against CHOLMOD: the
+  // automatic Cholesky's choice between the band and CHOLMOD carries over.
+  AutomaticSolver cholesky;
+  cholesky.analyze(pattern);
+  if (std::string(cholesky.name()) == "band") return std::make_unique<BandLuSolver>();
+  return std::make_unique<UmfpackSolver>();
 }
 
 LinearSolverKind unsymmetric_solver_kind(LinearSolverKind requested, const std::string& why) {

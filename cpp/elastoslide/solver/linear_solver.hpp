@@ -33,6 +33,10 @@ public:
   /// @throws InputError if b has the wrong length, SolverError if nothing is factorized.
   virtual void solve(const VecX& b, VecX& x) = 0;
 
+  /// Every column of `b` replaced by A⁻¹ times it (by solve(), column by column, unless a
+  /// backend solves many at once).
+  virtual void solve_columns(Eigen::MatrixXd& b);
+
   /// Short backend name ("cholmod", "band", "umfpack").
   virtual const char* name() const = 0;
 
@@ -70,6 +74,10 @@ std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind);
 /// CHOLMOD reads one triangle only, so `automatic` becomes UMFPACK's LU.
 /// @throws InputError for `cholmod`, naming `why`.
 LinearSolverKind unsymmetric_solver_kind(LinearSolverKind requested, const std::string& why);
+
+/// An LU for non-symmetric matrices of `pattern` (structurally symmetric): the band's
+/// (BandLuSolver) where AutomaticSolver takes the band for the pattern, else UMFPACK's.
+std::unique_ptr<LinearSolver> make_unsymmetric_solver(const SparseMatrix& pattern);
 
 /// "cholmod" | "umfpack" | "auto" | "band" -> the kind.
 /// @throws InputError naming the received value and the choices.
