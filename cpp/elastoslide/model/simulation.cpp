@@ -48,9 +48,7 @@ Simulation::Simulation(HexMesh mesh, Material material, ElementTechnology techno
   tangent_ = model_->assembler().pattern();
   // A contact with a non-symmetric consistent tangent (body-frame friction) keeps Newton's
   // matrix symmetric by the options' choice (symmetric_contact).
-  const char* unsymmetric = nullptr;
-  for (const auto& c : contacts_)
-    if (!unsymmetric && !symmetric_contact_matrix()) unsymmetric = c->unsymmetric_tangent();
+  const char* unsymmetric = symmetric_contact_matrix() ? nullptr : step_jacobian_unsymmetric();
   solver_ = make_linear_solver(unsymmetric ? unsymmetric_solver_kind(options_.linear_solver, unsymmetric)
                                            : options_.linear_solver);
   solver_->analyze(tangent_);
